@@ -1,6 +1,6 @@
 // Exercise 4 — normal mapping combined with parallax.
-// You may call tangent_space_normal (exercise 1) and parallax_uv_limited (exercise 3): the glue
-// includes them before this file (do not #include them here).
+// You may call tangent_space_normal (exercise 1) and parallax_uv_limited (exercise 3): they are
+// declared for you and linked in (do not #include them here).
 // TODO: shift uv with parallax_uv_limited(uv, view_dir, height_scale, height_map), then return
 //       the normal read by tangent_space_normal(normal_map, ...) at the shifted uv, so the
 //       lighting follows the displaced relief. (The glue reads the albedo at the same shifted uv.)

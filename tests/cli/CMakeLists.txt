@@ -9,3 +9,10 @@ foreach(case ${CLI_CASES})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 120)
 endforeach()
+
+# No line of a reference file reaches any output, whatever the submission tries (issue 13).
+add_test(NAME cli.reference_never_quoted
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reference_secrecy.sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/work/reference_never_quoted
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.reference_never_quoted PROPERTIES LABELS cli TIMEOUT 180)

@@ -54,6 +54,7 @@ depth_write = false
 [[exercises]]
 name = "shade"
 file = "shade.glsl"
+signature = "vec3 shade(vec2 uv);"
 
 [[checks]]
 name = "shade_check"
@@ -116,7 +117,7 @@ int main() {
 
   // Typos and wrong types: file, line and key.
   expect_error(base, "typo_top", "[light]", "[lihgt]", {"unknown key 'lihgt'", "light"}, 6);
-  expect_error(base, "typo_check", "points = 3.0", "pionts = 3.0", {"unknown key 'pionts'", "[[checks]]"}, 48);
+  expect_error(base, "typo_check", "points = 3.0", "pionts = 3.0", {"unknown key 'pionts'", "[[checks]]"}, 49);
   expect_error(base, "typo_threshold", "require = { ssim_min = 0.9 }", "require = { sim_min = 0.9 }",
                {"unknown key 'sim_min'", "ssim_min"}, 0);
   expect_error(base, "wrong_type", "resolution = [48, 32]", "resolution = \"big\"", {"'resolution'", "array of 2 numbers"}, 4);
@@ -141,6 +142,11 @@ int main() {
   expect_error(base, "bad_check_resolution", "points = 3.0", "points = 3.0\nresolution = [-8, 64]",
                {"two integers between 1 and 4096"}, 0);
   expect_error(base, "bad_texture_size", "size = 64", "size = -4", {"between 1 and 8192"}, 0);
+  expect_error(base, "missing_signature", "signature = \"vec3 shade(vec2 uv);\"", "", {"'signature'", "is required"}, 0);
+  expect_error(base, "body_in_signature", "signature = \"vec3 shade(vec2 uv);\"",
+               "signature = \"vec3 shade(vec2 uv) { return vec3(0.0); }\"", {"function prototypes"}, 0);
+  expect_error(base, "missing_shared_declarations", "[lab]\n", "[lab]\nshared_declarations = [\"types.glsl\"]\n",
+               {"'types.glsl' must name a file of the lab folder"}, 0);
   expect_error(base, "nan_uniform", "height_scale = 0.05", "height_scale = nan", {"finite"}, 0);
 
   // A missing lab.toml names the folder.

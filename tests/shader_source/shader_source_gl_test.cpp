@@ -72,22 +72,31 @@ void run_checks() {
                                     "}\n";
   IncludeContext context;
   context.lab_dir = lab;
-  context.exercise_files = {{"normal_map.glsl", student / "normal_map.glsl"}};
-  context.allowed_roots = {lab, student};
+  context.exercise_declarations = {{"normal_map.glsl", "vec3 tangent_space_normal(vec2 uv);\n"}};
   context.display_base = scratch.root();
+  ExerciseUnit unit;
+  unit.file = student / "normal_map.glsl";
+  unit.root = student;
+  unit.version_line = "#version 330 core";
+  unit.other_declarations = "vec2 parallax_uv(vec2 uv);\n";
+  unit.exercise_file_names = {"normal_map.glsl"};
+  unit.display_base = scratch.root();
   const std::map<std::string, std::string> defines = {{"SHADELAB", "1"}, {"TECHNIQUE", "2"}};
 
   // A correct submission: the framing itself must be valid GLSL.
   scratch.write("student/parallax/normal_map.glsl", good_exercise);
-  const auto good = compile_fragment_shader(assemble_shader(lab / "surface.frag", context, defines).text);
+  const auto good = compile_fragment_shader(assemble_exercise(unit, defines).text);
   EXPECT(good.compiled);
   if (!good.compiled) std::cerr << "correct shader failed to compile:\n" << good.info_log;
+  const auto good_glue = compile_fragment_shader(assemble_shader(lab / "surface.frag", context, defines).text);
+  EXPECT(good_glue.compiled);
+  if (!good_glue.compiled) std::cerr << "glue failed to compile:\n" << good_glue.info_log;
 
   // An undeclared identifier on line 3 of the exercise file.
   const std::string broken_line = "  return normalize(n * height_scale_typo - 1.0);";
   scratch.write("student/parallax/normal_map.glsl",
                 "vec3 tangent_space_normal(vec2 uv) {\n  vec3 n = vec3(uv, 1.0);\n" + broken_line + "\n}\n");
-  const auto in_exercise = first_error(assemble_shader(lab / "surface.frag", context, defines));
+  const auto in_exercise = first_error(assemble_exercise(unit, defines));
   EXPECT_EQ(in_exercise.file, std::string("student/parallax/normal_map.glsl"));
   EXPECT_EQ(in_exercise.line, 3);
   EXPECT_EQ(in_exercise.source_line, broken_line);
@@ -111,12 +120,12 @@ void run_checks() {
   // A syntax error two levels down (exercise -> its own helper) and a preprocessor #error.
   scratch.write("student/parallax/helper.glsl", "float helper(float x) {\n  return x +;\n}\n");
   scratch.write("student/parallax/normal_map.glsl", "#include \"helper.glsl\"\n" + good_exercise);
-  const auto nested = first_error(assemble_shader(lab / "surface.frag", context, defines));
+  const auto nested = first_error(assemble_exercise(unit, defines));
   EXPECT_EQ(nested.file, std::string("student/parallax/helper.glsl"));
   EXPECT_EQ(nested.line, 2);
   EXPECT_EQ(nested.source_line, std::string("  return x +;"));
   scratch.write("student/parallax/normal_map.glsl", "// TODO\n#if SHADELAB\n#error exercise not done\n#endif\n" + good_exercise);
-  const auto preprocessor = first_error(assemble_shader(lab / "surface.frag", context, defines));
+  const auto preprocessor = first_error(assemble_exercise(unit, defines));
   EXPECT_EQ(preprocessor.file, std::string("student/parallax/normal_map.glsl"));
   EXPECT_EQ(preprocessor.line, 3);
   EXPECT(preprocessor.message.find("exercise not done") != std::string::npos);
@@ -127,6 +136,20 @@ void run_checks() {
   const auto early = first_error(assemble_shader(lab / "early.frag", context));
   EXPECT_EQ(early.file, std::string("labs/parallax/early.frag"));
   EXPECT_EQ(early.line, 3);
+
+  // A student's #line cannot point a message at a file outside its own object: ids past the
+  // object's files stay unnamed, and the generated declarations are quoted as what they are.
+  scratch.write("student/parallax/normal_map.glsl", good_exercise + "#line 100001 1\nfloat a = undeclared_a;\n"
+                "#line 700001 7\nfloat b = undeclared_b;\n");
+  const auto retargeted = map_diagnostics(compile_fragment_shader(assemble_exercise(unit, defines).text).info_log,
+                                          assemble_exercise(unit, defines));
+  EXPECT_EQ(retargeted.size(), 2u);
+  if (retargeted.size() == 2) {
+    EXPECT_EQ(retargeted[0].file, std::string("exercise signatures (lab.toml)"));
+    EXPECT_EQ(retargeted[0].source_line, std::string("vec2 parallax_uv(vec2 uv);"));
+    EXPECT_EQ(retargeted[1].file, std::string("<source string 7>"));
+    EXPECT(retargeted[1].source_line.empty());
+  }
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-// Unit tests of assemble_shader: #include resolution, confinement, #line framing, defines.
+// Unit tests of assemble_shader (the glue object) and assemble_exercise (one object per exercise
+// file): #include resolution, confinement, #line framing, defines, confidential files.
 #include "shadelab/shader_source.hpp"
 #include "test_support.hpp"
 
@@ -24,14 +25,24 @@ struct LabTree {
     scratch.write("secret.glsl", "float secret() { return 42.0; }\n");
   }
 
-  // The context of a check of the student's normal_map exercise.
+  // The context of the glue: normal_map.glsl is an exercise, declared as `vec3 f();`.
   IncludeContext student_context() const {
     IncludeContext context;
     context.lab_dir = lab;
-    context.exercise_files = {{"normal_map.glsl", student / "normal_map.glsl"}};
-    context.allowed_roots = {lab, student};
+    context.exercise_declarations = {{"normal_map.glsl", "vec3 f();\n"}};
     context.display_base = scratch.root();
     return context;
+  }
+
+  // The student's normal_map.glsl as its own object.
+  ExerciseUnit student_unit() const {
+    ExerciseUnit unit;
+    unit.file = student / "normal_map.glsl";
+    unit.root = student;
+    unit.version_line = "#version 330 core";
+    unit.exercise_file_names = {"normal_map.glsl", "parallax.glsl"};
+    unit.display_base = scratch.root();
+    return unit;
   }
 
   fs::path glue(const std::string& name, const std::string& text) const {
@@ -39,25 +50,65 @@ struct LabTree {
   }
 };
 
-void simple_include_is_framed_with_line_directives() {
+void exercise_include_becomes_its_declarations() {
   LabTree tree;
   const auto source = assemble_shader(tree.lab / "surface.frag", tree.student_context());
   EXPECT_EQ(source.text, std::string("#version 330 core\n"
                                      "out vec4 frag_color;\n"
                                      "#line 100001 1\n"
-                                     "vec3 f() {\n"
-                                     "  return vec3(0.0);\n"
-                                     "}\n"
+                                     "vec3 f();\n"
                                      "#line 4 0\n"
                                      "void main() { frag_color = vec4(1.0); }\n"));
-  EXPECT_EQ(source.files.size(), 2u);
+  EXPECT(source.exercises_used == std::vector<std::string>{"normal_map.glsl"});
   EXPECT_EQ(source.display_names.size(), 2u);
-  if (source.display_names.size() == 2) {
-    EXPECT_EQ(source.display_names[0], std::string("labs/parallax/surface.frag"));
-    EXPECT_EQ(source.display_names[1], std::string("student/parallax/normal_map.glsl"));
-    EXPECT_EQ(source.files[1], fs::canonical(tree.student / "normal_map.glsl"));
-    EXPECT_EQ(source.lines[1].size(), 3u);
-    EXPECT_EQ(source.lines[1][1], std::string("  return vec3(0.0);"));
+  EXPECT(source.text.find("return vec3") == std::string::npos);  // no exercise text in the glue
+}
+
+void exercise_unit_is_framed_with_line_directives() {
+  LabTree tree;
+  tree.scratch.write("labs/parallax/types.glsl", "struct S { float a; };\n");
+  ExerciseUnit unit = tree.student_unit();
+  unit.shared_declarations = {tree.lab / "types.glsl"};
+  unit.other_declarations = "vec2 g(vec2 uv);\n";
+  const auto source = assemble_exercise(unit, {{"SHADELAB", "1"}});
+  EXPECT_EQ(source.text, std::string("#version 330 core\n"
+                                     "#define SHADELAB 1\n"
+                                     "#line 100001 1\n"
+                                     "struct S { float a; };\n"
+                                     "#line 200001 2\n"
+                                     "vec2 g(vec2 uv);\n"
+                                     "#line 1 0\n"
+                                     "vec3 f() {\n"
+                                     "  return vec3(0.0);\n"
+                                     "}\n"));
+  EXPECT_EQ(source.display_names.size(), 3u);
+  if (source.display_names.size() == 3) {
+    EXPECT_EQ(source.display_names[0], std::string("student/parallax/normal_map.glsl"));
+    EXPECT_EQ(source.display_names[1], std::string("labs/parallax/types.glsl"));
+    EXPECT_EQ(source.files[0], fs::canonical(tree.student / "normal_map.glsl"));
+    EXPECT_EQ(source.lines[0].size(), 3u);
+    EXPECT_EQ(source.lines[0][1], std::string("  return vec3(0.0);"));
+    EXPECT(!source.confidential[0]);
+  }
+}
+
+void instructor_units_are_confidential() {
+  LabTree tree;
+  ExerciseUnit unit = tree.student_unit();
+  unit.file = tree.reference / "normal_map.glsl";
+  unit.root = tree.reference;
+  unit.confidential = true;
+  tree.scratch.write("reference/parallax/normal_map.glsl", "#include \"solution_helpers.glsl\"\nvec3 f() { return vec3(1.0); }\n");
+  const auto source = assemble_exercise(unit);
+  EXPECT_EQ(source.display_names.at(0), std::string("reference/parallax/normal_map.glsl"));
+  EXPECT(source.confidential == std::vector<bool>(source.files.size(), true));
+  // A message located in it names the file and line and quotes nothing.
+  const auto diagnostics = map_diagnostics("0:100001(3): error: `secret_helper' redeclared\n0:2(1): error: x\n", source);
+  EXPECT_EQ(diagnostics.size(), 2u);
+  for (const auto& d : diagnostics) {
+    EXPECT(d.instructor_code);
+    EXPECT(d.source_line.empty() && d.excerpt.empty());
+    EXPECT(d.format().find("return") == std::string::npos);
   }
 }
 
@@ -82,16 +133,18 @@ void nested_includes_resolve_in_lab_or_exercise_folder() {
                                      "float h() { return n(); }\n"
                                      "#line 3 0\n"
                                      "#line 300001 3\n"
-                                     "#line 400001 4\n"
-                                     "float u() { return 2.0; }\n"
-                                     "#line 300002 3\n"
-                                     "vec3 f() { return vec3(u()); }\n"
+                                     "vec3 f();\n"
                                      "#line 4 0\n"
                                      "void main() {}\n"));
-  const std::vector<std::string> expected_names = {"labs/parallax/nested.frag", "labs/parallax/common/helpers.glsl",
-                                                   "labs/parallax/noise.glsl", "student/parallax/normal_map.glsl",
-                                                   "student/parallax/util.glsl"};
-  EXPECT(source.display_names == expected_names);
+  const auto unit = assemble_exercise(tree.student_unit());
+  EXPECT_EQ(unit.text, std::string("#version 330 core\n"
+                                   "#line 1 0\n"
+                                   "#line 100001 1\n"
+                                   "float u() { return 2.0; }\n"
+                                   "#line 2 0\n"
+                                   "vec3 f() { return vec3(u()); }\n"));
+  const std::vector<std::string> expected_names = {"student/parallax/normal_map.glsl", "student/parallax/util.glsl"};
+  EXPECT(unit.display_names == expected_names);
 }
 
 void same_file_included_twice_keeps_one_id() {
@@ -104,14 +157,13 @@ void same_file_included_twice_keeps_one_id() {
                                      "#line 100001 1\nconst float k = 1.0;\n#line 4 0\n"));
 }
 
-void exercise_files_map_to_the_chosen_submission() {
+void other_exercises_cannot_be_included() {
   LabTree tree;
-  IncludeContext context = tree.student_context();
-  context.exercise_files["normal_map.glsl"] = tree.reference / "normal_map.glsl";
-  context.allowed_roots = {tree.lab, tree.reference};
-  const auto source = assemble_shader(tree.lab / "surface.frag", context);
-  EXPECT_EQ(source.display_names.at(1), std::string("reference/parallax/normal_map.glsl"));
-  EXPECT(source.text.find("vec3 f() { return vec3(1.0); }") != std::string::npos);
+  // Exercise files are linked, never inlined into each other: by name, an include of one is
+  // refused (in an isolated check it would be the reference's answer).
+  tree.scratch.write("student/parallax/normal_map.glsl", "\n#include \"parallax.glsl\"\nvec3 f();\n");
+  EXPECT_INPUT_ERROR(assemble_exercise(tree.student_unit()), "compiled on their own",
+                     "student/parallax/normal_map.glsl", 2);
 }
 
 void missing_file_names_the_including_file_and_line() {
@@ -122,8 +174,8 @@ void missing_file_names_the_including_file_and_line() {
   EXPECT(message.find("labs/parallax/nope.glsl") != std::string::npos);
   // From an exercise file the error points at the student's file and line.
   tree.scratch.write("student/parallax/normal_map.glsl", "vec3 f();\n#include \"helper.glsl\"\n");
-  EXPECT_INPUT_ERROR(assemble_shader(tree.lab / "surface.frag", tree.student_context()),
-                     "student/parallax/helper.glsl", "student/parallax/normal_map.glsl", 2);
+  EXPECT_INPUT_ERROR(assemble_exercise(tree.student_unit()), "student/parallax/helper.glsl",
+                     "student/parallax/normal_map.glsl", 2);
 }
 
 void cycles_are_refused_with_the_chain() {
@@ -142,15 +194,15 @@ void cycles_are_refused_with_the_chain() {
 
 void escapes_are_refused() {
   LabTree tree;
-  const auto context = tree.student_context();
+  const auto unit = tree.student_unit();
   tree.scratch.write("student/parallax/normal_map.glsl", "#include \"../../reference/parallax/solution_helpers.glsl\"\n");
-  EXPECT_INPUT_ERROR(assemble_shader(tree.lab / "surface.frag", context), "`..` is not allowed",
+  EXPECT_INPUT_ERROR(assemble_exercise(unit), "`..` is not allowed",
                      "student/parallax/normal_map.glsl", 1);
   tree.scratch.write("student/parallax/normal_map.glsl", "\n#include \"sub/../x.glsl\"\n");
-  EXPECT_INPUT_ERROR(assemble_shader(tree.lab / "surface.frag", context), "`..` is not allowed",
+  EXPECT_INPUT_ERROR(assemble_exercise(unit), "`..` is not allowed",
                      "student/parallax/normal_map.glsl", 2);
   tree.scratch.write("student/parallax/normal_map.glsl", "#include \"" + (tree.reference / "normal_map.glsl").string() + "\"\n");
-  EXPECT_INPUT_ERROR(assemble_shader(tree.lab / "surface.frag", context), "absolute paths are not allowed",
+  EXPECT_INPUT_ERROR(assemble_exercise(unit), "absolute paths are not allowed",
                      "student/parallax/normal_map.glsl", 1);
   // A link inside the submission that points at the reference or outside every root.
   fs::create_symlink(tree.reference / "solution_helpers.glsl", tree.student / "linked.glsl");
@@ -158,14 +210,21 @@ void escapes_are_refused() {
   fs::create_directory_symlink(tree.reference, tree.student / "linked_folder");
   for (const std::string name : {"linked.glsl", "secret_link.glsl", "linked_folder/normal_map.glsl"}) {
     tree.scratch.write("student/parallax/normal_map.glsl", "vec3 f();\n#include \"" + name + "\"\n");
-    EXPECT_INPUT_ERROR(assemble_shader(tree.lab / "surface.frag", context), "outside the folders",
-                       "student/parallax/normal_map.glsl", 2);
+    EXPECT_INPUT_ERROR(assemble_exercise(unit), "outside the folders", "student/parallax/normal_map.glsl", 2);
   }
-  // An exercise mapping that points outside the allowed roots is refused as well.
-  IncludeContext leaky = context;
-  leaky.exercise_files["normal_map.glsl"] = tree.reference / "normal_map.glsl";
-  EXPECT_INPUT_ERROR(assemble_shader(tree.lab / "surface.frag", leaky), "outside the folders",
-                     "labs/parallax/surface.frag", 3);
+  // The exercise file itself a link to the reference answer, or reached through a linked folder.
+  fs::remove(tree.student / "normal_map.glsl");
+  fs::create_symlink(tree.reference / "normal_map.glsl", tree.student / "normal_map.glsl");
+  EXPECT_INPUT_ERROR(assemble_exercise(unit), "real files, not links", "student/parallax/normal_map.glsl", 0);
+  ExerciseUnit through_folder = unit;
+  through_folder.root = tree.student / "linked_folder";
+  through_folder.file = tree.student / "linked_folder/normal_map.glsl";
+  EXPECT_INPUT_ERROR(assemble_exercise(through_folder), "real files, not links",
+                     "student/parallax/linked_folder/normal_map.glsl", 0);
+  // A link loop is a message about that file, not an internal error.
+  fs::remove(tree.student / "normal_map.glsl");
+  fs::create_symlink(tree.student / "normal_map.glsl", tree.student / "normal_map.glsl");
+  EXPECT_INPUT_ERROR(assemble_exercise(unit), "link loop", "student/parallax/normal_map.glsl", 0);
 }
 
 void nesting_depth_is_limited() {
@@ -188,7 +247,7 @@ void binary_and_misplaced_version_are_refused() {
   EXPECT_INPUT_ERROR(assemble_shader(main_file, tree.student_context()), "not a text file",
                      "labs/parallax/binary.frag", 2);
   tree.scratch.write("student/parallax/normal_map.glsl", "#version 330 core\nvec3 f();\n");
-  EXPECT_INPUT_ERROR(assemble_shader(tree.lab / "surface.frag", tree.student_context()), "#version belongs only",
+  EXPECT_INPUT_ERROR(assemble_exercise(tree.student_unit()), "#version belongs only",
                      "student/parallax/normal_map.glsl", 1);
   const auto angle = tree.glue("angle.frag", "#version 330 core\n#include <normal_map.glsl>\n");
   EXPECT_INPUT_ERROR(assemble_shader(angle, tree.student_context()), "quoted form", "labs/parallax/angle.frag", 2);
@@ -203,7 +262,7 @@ void commented_includes_are_left_alone() {
                            "#include \"normal_map.glsl\" // the exercise\nvoid main() {}\n";
   const auto source = assemble_shader(tree.glue("comments.frag", body), tree.student_context());
   EXPECT_EQ(source.text, std::string("#version 330 core\n// #include \"missing.glsl\"\n/* notes\n#include \"missing.glsl\"\n*/\n"
-                                     "#line 100001 1\nvec3 f() {\n  return vec3(0.0);\n}\n#line 7 0\nvoid main() {}\n"));
+                                     "#line 100001 1\nvec3 f();\n#line 7 0\nvoid main() {}\n"));
 }
 
 void defines_follow_version_and_keep_numbering() {
@@ -233,10 +292,12 @@ void missing_version_is_refused() {
 }  // namespace
 
 int shader_source_resolver_test(int, char*[]) {
-  simple_include_is_framed_with_line_directives();
+  exercise_include_becomes_its_declarations();
+  exercise_unit_is_framed_with_line_directives();
+  instructor_units_are_confidential();
   nested_includes_resolve_in_lab_or_exercise_folder();
   same_file_included_twice_keeps_one_id();
-  exercise_files_map_to_the_chosen_submission();
+  other_exercises_cannot_be_included();
   missing_file_names_the_including_file_and_line();
   cycles_are_refused_with_the_chain();
   escapes_are_refused();

@@ -62,7 +62,10 @@ struct DrawSpec {
 
 // An exercise: a file of the submission holding the named function(s).
 struct ExerciseSpec {
-  std::string name, file, title, signature;
+  std::string name, file, title;
+  std::string signature;  // the function prototype(s), `;`-separated: what the glue and other exercises call
+  // The prototypes as GLSL declarations ("vec3 f(vec2 uv);\n" per function).
+  std::string declarations() const;
 };
 
 // An alternative implementation of an exercise kept in the lab folder.
@@ -130,6 +133,9 @@ struct Lab {
   std::optional<RandomViewSpec> random_views;
   std::vector<DrawSpec> draws;
   std::vector<ExerciseSpec> exercises;
+  // Lab files of type declarations (structs) every exercise object starts with; no function
+  // bodies (each object is linked with the others, a body would be defined twice).
+  std::vector<std::filesystem::path> shared_declarations;
   std::vector<VariantSpec> variants;
   std::vector<CheckSpec> checks;
   std::vector<ShowcaseSpec> showcases;

@@ -16,18 +16,29 @@
 
 namespace shadelab {
 
+// A diagnostic as JSON ({file, line, severity, message, source_line, excerpt{first_line, lines},
+// instructor_code, text}) and back: the one form workers, grade results and the report share.
+nlohmann::json diagnostic_to_json(const Diagnostic& diagnostic);
+Diagnostic diagnostic_from_json(const nlohmann::json& json);
+
 // A pinhole camera looking at `target`.
 struct Camera {
   glm::vec3 eye{0, 0, 2}, target{0}, up{0, 1, 0};
   float fov_deg = 45.0f;
 };
 
+// The file compiled for one exercise of a render, and whose it is.
+struct ExerciseFile {
+  std::string path;           // the file
+  std::string root;           // the folder it and what it includes must stay inside
+  bool confidential = true;   // an instructor's file (reference, variant): never quoted in a message
+};
+
 // Everything one render needs; plain data so it can cross the process boundary as JSON.
 struct RenderJob {
   std::string lab;                                   // folder name under <root>/labs
   std::string program = "main";
-  std::map<std::string, std::string> exercise_files; // exercise file name → absolute path
-  std::vector<std::string> allowed_roots;            // folders includes may read from
+  std::map<std::string, ExerciseFile> exercise_files; // exercise file name → the file compiled for it
   nlohmann::json defines = nlohmann::json::object();
   Camera camera;
   glm::vec3 light_position{1, 1.5f, 2};

@@ -8,24 +8,40 @@
 
 namespace shadelab {
 
-// Where includes may resolve. `exercise_files` maps an exercise file's bare name (as written in
-// the glue's #include) to the file chosen for this render (submission's or reference's).
-// Other includes resolve in `lab_dir` (from glue) or in the including exercise file's own folder
-// (from an exercise file); `..`, absolute paths and anything outside `allowed_roots` are refused.
+// Where the glue's includes may resolve. Exercise files are never inlined into the glue: each
+// one is its own shader object (assemble_exercise) linked with it, so a student's macros and
+// #line directives cannot reach another file. An `#include "x"` naming an exercise file is
+// replaced by that exercise's declarations (its prototypes, from lab.toml's `signature`); other
+// includes resolve in `lab_dir`; `..`, absolute paths and anything outside `allowed_roots` are refused.
 struct IncludeContext {
   std::filesystem::path lab_dir;
-  std::map<std::string, std::filesystem::path> exercise_files;
-  std::vector<std::filesystem::path> allowed_roots;   // canonical folders files may come from
+  std::map<std::string, std::string> exercise_declarations;  // exercise file name -> "T f(...);\n..."
+  std::vector<std::filesystem::path> allowed_roots;   // folders files may come from (default: lab_dir)
   std::filesystem::path display_base;                 // paths in messages are relative to this
   int max_depth = 16;
 };
 
-// One assembled stage source: the text given to the driver and the file behind each #line id.
+// One assembled shader object: the text given to the driver and the file behind each #line id.
 struct AssembledSource {
   std::string text;
   std::vector<std::filesystem::path> files;   // index = the source-string number used in #line
   std::vector<std::string> display_names;     // same index: path relative to display_base
   std::vector<std::vector<std::string>> lines;// same index: the file's lines, for excerpts
+  std::vector<bool> confidential;             // same index: instructor text, never quoted
+  std::vector<std::string> exercises_used;    // glue only: exercise files its #includes name
+};
+
+// One exercise file compiled as its own shader object.
+struct ExerciseUnit {
+  std::filesystem::path file;                 // the file to compile (submission, reference or variant)
+  std::filesystem::path root;                 // it and everything it includes must stay inside
+  bool confidential = false;                  // instructor file: no line of it is ever shown
+  std::string version_line;                   // the glue's `#version ...` line
+  std::vector<std::filesystem::path> shared_declarations;  // lab files prepended (types only)
+  std::string other_declarations;             // prototypes of the other exercises it may call
+  std::vector<std::string> exercise_file_names;  // names it may not #include (they are linked)
+  std::filesystem::path display_base;
+  int max_depth = 16;
 };
 
 // Reads `main_file` (a glue shader; must start with #version), injects `defines` (name → value
@@ -37,13 +53,22 @@ struct AssembledSource {
 AssembledSource assemble_shader(const std::filesystem::path& main_file, const IncludeContext& context,
                                 const std::map<std::string, std::string>& defines = {});
 
+// Assembles one exercise file as a shader object: `#version`, `defines`, the lab's shared
+// declarations, the other exercises' prototypes, then the file (id 0, its own line numbers) with
+// its includes, which resolve only in its own folder. Throws InputError as assemble_shader does;
+// an error located in a confidential file names the file and line but never quotes it.
+AssembledSource assemble_exercise(const ExerciseUnit& unit, const std::map<std::string, std::string>& defines = {});
+
 // One compiler message mapped back to a file.
 struct Diagnostic {
   std::string file;        // display name, e.g. "student/parallax/normal_map.glsl"
   int line = 0;            // 1-based, 0 = unknown
   std::string severity;    // "error" or "warning"
   std::string message;     // the driver's text without its location prefix
-  std::string source_line; // the offending line's text, if known
+  std::string source_line; // the offending line's text, if known and not confidential
+  int excerpt_first = 0;   // first line number of `excerpt`
+  std::vector<std::string> excerpt;  // the lines around `line` (not confidential files only)
+  bool instructor_code = false;      // located in a confidential (instructor) file: no text shown
   // "file:line: error: message\n    <source line>"
   std::string format() const;
 };

@@ -161,24 +161,19 @@ RenderJob make_render_job(const Lab& lab, const fs::path& reference_dir, const f
   job.uniforms = uniforms;
   job.width = resolution[0];
   job.height = resolution[1];
-  bool uses_submission = !exercise_from_submission.empty();
-  std::vector<std::string> reference_files;
+  // Each exercise file is its own shader object, confined to its own folder: a submission's
+  // file (and what it includes) must stay in the submission's lab folder, which is never the
+  // reference, and an instructor's file is never quoted in a message.
   for (auto& e : lab.exercises) {
-    bool from_sub = exercise_from_submission == "all" || exercise_from_submission == e.name;
-    job.exercise_files[e.file] = ((from_sub ? submission_dir : reference_dir) / e.file).string();
-    if (!from_sub) reference_files.push_back((reference_dir / e.file).string());
+    const bool from_sub = exercise_from_submission == "all" || exercise_from_submission == e.name;
+    const fs::path& dir = from_sub ? submission_dir : reference_dir;
+    job.exercise_files[e.file] = {(dir / e.file).string(), dir.string(), !from_sub};
   }
   for (auto& vname : variants) {
     const VariantSpec* v = lab.find_variant(vname);
     if (!v) throw InputError(fmt::format("lab {} has no variant '{}'", lab.name, vname), lab.toml_file);
-    job.exercise_files[lab.find_exercise(v->exercise)->file] = v->file.string();
+    job.exercise_files[lab.find_exercise(v->exercise)->file] = {v->file.string(), v->file.parent_path().string(), true};
   }
-  // A submission reads its own folder and, in an isolated check, exactly the reference files of
-  // the other exercises — never the reference folder, so a symlink to the reference answer of
-  // the exercise under test (or an include of it) is refused.
-  job.allowed_roots = {uses_submission ? submission_dir.string() : reference_dir.string()};
-  if (uses_submission)
-    job.allowed_roots.insert(job.allowed_roots.end(), reference_files.begin(), reference_files.end());
   return job;
 }
 
@@ -271,9 +266,7 @@ Status status_of(RenderOutcome o) {
 
 nlohmann::json diagnostics_json(const std::vector<Diagnostic>& ds) {
   nlohmann::json out = nlohmann::json::array();
-  for (auto& d : ds)
-    out.push_back({{"file", d.file}, {"line", d.line}, {"severity", d.severity}, {"message", d.message},
-                   {"source_line", d.source_line}, {"text", d.format()}});
+  for (auto& d : ds) out.push_back(diagnostic_to_json(d));
   return out;
 }
 

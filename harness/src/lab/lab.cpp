@@ -277,6 +277,20 @@ bool Thresholds::empty() const {
          !neighbourhood_max;
 }
 
+std::string ExerciseSpec::declarations() const {
+  std::string text;
+  std::size_t begin = 0;
+  while (begin < signature.size()) {
+    std::size_t end = signature.find(';', begin);
+    if (end == std::string::npos) end = signature.size();
+    std::string one = signature.substr(begin, end - begin);
+    const auto first = one.find_first_not_of(" \t"), last = one.find_last_not_of(" \t");
+    if (first != std::string::npos) text += one.substr(first, last - first + 1) + ";\n";
+    begin = end + 1;
+  }
+  return text;
+}
+
 const ExerciseSpec* Lab::find_exercise(const std::string& n) const {
   for (auto& e : exercises)
     if (e.name == n) return &e;
@@ -314,6 +328,12 @@ Lab load_lab(const fs::path& lab_dir_in) {
     auto cc = r.numbers("clear_color", 4, 4, {0, 0, 0, 1});
     lab.clear_color = {cc[0], cc[1], cc[2], cc[3]};
     r.node("description");
+    for (const std::string& name : r.strings("shared_declarations")) {
+      const fs::path path(name);
+      if (path.is_absolute() || path.has_parent_path() || !fs::is_regular_file(lab.dir / path))
+        r.fail("shared_declarations", fmt::format("'{}' must name a file of the lab folder (bare name)", name));
+      lab.shared_declarations.push_back(lab.dir / path);
+    }
     r.finish();
   } else {
     throw InputError("missing [lab] table (name, title, resolution)", file, 1);
@@ -449,7 +469,9 @@ Lab load_lab(const fs::path& lab_dir_in) {
     e.file = r.str("file", {}, true);
     if (fs::path(e.file).has_parent_path()) r.fail("file", "must be a bare file name (the exercise files sit in the submission's lab folder)");
     e.title = r.str("title", e.name);
-    e.signature = r.str("signature");
+    e.signature = r.str("signature", {}, true);
+    if (e.signature.find_first_of("{}#\n") != std::string::npos || e.signature.find('(') == std::string::npos)
+      r.fail("signature", "must be one or more function prototypes separated by `;`, e.g. \"vec3 f(vec2 uv)\"");
     if (lab.find_exercise(e.name)) r.fail("name", fmt::format("exercise '{}' is defined twice", e.name));
     lab.exercises.push_back(e);
   });

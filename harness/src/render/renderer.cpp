@@ -16,6 +16,7 @@
 #include "shadelab/error.hpp"
 #include "shadelab/lab.hpp"
 #include "shadelab/render.hpp"
+#include "render/link_program.hpp"
 
 namespace shadelab {
 namespace fs = std::filesystem;
@@ -35,12 +36,6 @@ std::string define_text(const nlohmann::json& v) {
   return v.dump();
 }
 
-struct CompiledProgram {
-  GLuint id = 0;
-  std::vector<Diagnostic> diagnostics;   // non-empty with id 0 = failed
-  std::string failure;
-  AssembledSource vertex, fragment;
-};
 
 struct GpuMesh {
   GLuint vao = 0, vbo = 0, ebo = 0;
@@ -214,64 +209,61 @@ struct Renderer::State {
     return t;
   }
 
-  const CompiledProgram& program(const RenderJob& job, const Lab& lab, const DrawSpec& draw, double& compile_ms) {
+  // Assembles the program of one draw as shader objects: per stage the glue, and one object per
+  // exercise file its #includes name (see shader_source.hpp for why they are separate).
+  ProgramSources sources(const RenderJob& job, const Lab& lab, const DrawSpec& draw) {
     IncludeContext inc;
     inc.lab_dir = lab.dir;
-    for (auto& [name, path] : job.exercise_files) inc.exercise_files[name] = path;
-    for (auto& r : job.allowed_roots) inc.allowed_roots.push_back(r);
-    inc.allowed_roots.push_back(lab.dir);
     inc.display_base = display_base;
+    for (const auto& e : lab.exercises) inc.exercise_declarations[e.file] = e.declarations();
     std::map<std::string, std::string> defines{{"SHADELAB", "1"}};
     for (auto& [k, v] : job.defines.items()) defines[k] = define_text(v);
-    CompiledProgram p;
-    p.vertex = assemble_shader(draw.vertex, inc, defines);
-    p.fragment = assemble_shader(draw.fragment, inc, defines);
-    std::string key = p.vertex.text + "\x1f" + p.fragment.text;
+    std::vector<std::string> exercise_names;
+    for (const auto& e : lab.exercises) exercise_names.push_back(e.file);
+
+    ProgramSources p;
+    for (auto [type, glue_file] : {std::pair{GLenum(GL_VERTEX_SHADER), draw.vertex}, {GLenum(GL_FRAGMENT_SHADER), draw.fragment}}) {
+      p.objects.push_back({type, "", assemble_shader(glue_file, inc, defines)});
+      const AssembledSource& glue = p.objects.back().source;
+      const std::string version_line = first_version_line(glue);
+      std::vector<std::string> done;
+      for (const std::string& name : glue.exercises_used) {
+        if (std::find(done.begin(), done.end(), name) != done.end()) continue;
+        done.push_back(name);
+        const auto chosen = job.exercise_files.find(name);
+        if (chosen == job.exercise_files.end())
+          throw InputError(fmt::format("the render names no file for exercise file '{}'", name), lab.toml_file);
+        ExerciseUnit unit;
+        unit.file = chosen->second.path;
+        unit.root = chosen->second.root;
+        unit.confidential = chosen->second.confidential;
+        unit.version_line = version_line;
+        unit.shared_declarations = lab.shared_declarations;
+        for (const auto& e : lab.exercises)
+          if (e.file != name) unit.other_declarations += e.declarations();
+        unit.exercise_file_names = exercise_names;
+        unit.display_base = display_base;
+        p.objects.push_back({type, name, assemble_exercise(unit, defines)});
+      }
+    }
+    return p;
+  }
+
+  // The glue's #version line (assemble_shader made sure it has one), for its exercise objects.
+  static std::string first_version_line(const AssembledSource& glue) {
+    for (const auto& line : glue.lines.at(0))
+      if (line.find("#version") != std::string::npos) return line;
+    return {};
+  }
+
+  const CompiledProgram& program(const RenderJob& job, const Lab& lab, const DrawSpec& draw, double& compile_ms) {
+    ProgramSources sources_ = sources(job, lab, draw);
+    std::string key;
+    for (const auto& o : sources_.objects) key += std::to_string(o.type) + "\x1e" + o.source.text + "\x1f";
     auto it = programs.find(key);
     if (it != programs.end()) return it->second;
     auto t0 = Clock::now();
-    auto compile = [&](GLenum type, const AssembledSource& src) -> GLuint {
-      GLuint s = glCreateShader(type);
-      const char* text = src.text.c_str();
-      glShaderSource(s, 1, &text, nullptr);
-      glCompileShader(s);
-      GLint ok = 0, len = 0;
-      glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-      glGetShaderiv(s, GL_INFO_LOG_LENGTH, &len);
-      std::string log(std::size_t(std::max(len, 1)), '\0');
-      glGetShaderInfoLog(s, len, nullptr, log.data());
-      if (!ok) {
-        auto d = map_diagnostics(log.c_str(), src);
-        p.diagnostics.insert(p.diagnostics.end(), d.begin(), d.end());
-        glDeleteShader(s);
-        return 0;
-      }
-      return s;
-    };
-    GLuint vs = compile(GL_VERTEX_SHADER, p.vertex);
-    GLuint fs_ = compile(GL_FRAGMENT_SHADER, p.fragment);
-    if (vs && fs_) {
-      GLuint prog = glCreateProgram();
-      glAttachShader(prog, vs);
-      glAttachShader(prog, fs_);
-      glLinkProgram(prog);
-      GLint ok = 0, len = 0;
-      glGetProgramiv(prog, GL_LINK_STATUS, &ok);
-      if (ok) {
-        p.id = prog;
-      } else {
-        glGetProgramiv(prog, GL_INFO_LOG_LENGTH, &len);
-        std::string log(std::size_t(std::max(len, 1)), '\0');
-        glGetProgramInfoLog(prog, len, nullptr, log.data());
-        p.failure = fmt::format("link error: {}", log.c_str());
-        auto d = map_diagnostics(log.c_str(), p.fragment);
-        p.diagnostics.insert(p.diagnostics.end(), d.begin(), d.end());
-        glDeleteProgram(prog);
-      }
-    }
-    if (vs) glDeleteShader(vs);
-    if (fs_) glDeleteShader(fs_);
-    if (!p.id && p.failure.empty()) p.failure = "compile error";
+    CompiledProgram p = link_program(sources_, lab);
     compile_ms += ms_since(t0);
     return programs[key] = std::move(p);
   }

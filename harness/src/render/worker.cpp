@@ -32,12 +32,38 @@ const char* to_string(RenderOutcome o) {
   return "?";
 }
 
+nlohmann::json diagnostic_to_json(const Diagnostic& d) {
+  return {{"file", d.file},         {"line", d.line},
+          {"severity", d.severity}, {"message", d.message},
+          {"source_line", d.source_line},
+          {"excerpt", {{"first_line", d.excerpt_first}, {"lines", d.excerpt}}},
+          {"instructor_code", d.instructor_code},
+          {"text", d.format()}};
+}
+
+Diagnostic diagnostic_from_json(const nlohmann::json& j) {
+  Diagnostic d;
+  d.file = j.value("file", "");
+  d.line = j.value("line", 0);
+  d.severity = j.value("severity", "");
+  d.message = j.value("message", "");
+  d.source_line = j.value("source_line", "");
+  if (j.contains("excerpt") && j["excerpt"].is_object()) {
+    d.excerpt_first = j["excerpt"].value("first_line", 0);
+    d.excerpt = j["excerpt"].value("lines", std::vector<std::string>{});
+  }
+  d.instructor_code = j.value("instructor_code", false);
+  return d;
+}
+
 nlohmann::json RenderJob::to_json() const {
   auto v3 = [](const glm::vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
+  nlohmann::json files = nlohmann::json::object();
+  for (const auto& [name, f] : exercise_files)
+    files[name] = {{"path", f.path}, {"root", f.root}, {"confidential", f.confidential}};
   return {{"lab", lab},
           {"program", program},
-          {"exercise_files", exercise_files},
-          {"allowed_roots", allowed_roots},
+          {"exercise_files", files},
           {"defines", defines},
           {"camera", {{"eye", v3(camera.eye)}, {"target", v3(camera.target)}, {"up", v3(camera.up)}, {"fov", camera.fov_deg}}},
           {"light", v3(light_position)},
@@ -51,8 +77,8 @@ RenderJob RenderJob::from_json(const nlohmann::json& j) {
   RenderJob job;
   job.lab = j.at("lab");
   job.program = j.at("program");
-  job.exercise_files = j.at("exercise_files").get<std::map<std::string, std::string>>();
-  job.allowed_roots = j.at("allowed_roots").get<std::vector<std::string>>();
+  for (const auto& [name, f] : j.at("exercise_files").items())
+    job.exercise_files[name] = {f.at("path"), f.at("root"), f.at("confidential")};
   job.defines = j.at("defines");
   const auto& c = j.at("camera");
   job.camera = {v3(c.at("eye")), v3(c.at("target")), v3(c.at("up")), c.at("fov").get<float>()};
@@ -143,9 +169,7 @@ int run_render_worker(int in_fd, int out_fd, const fs::path& root, const fs::pat
                              {"height", result.image.height},
                              {"channels", result.image.channels}};
     nlohmann::json diags = nlohmann::json::array();
-    for (auto& d : result.diagnostics)
-      diags.push_back({{"file", d.file}, {"line", d.line}, {"severity", d.severity}, {"message", d.message},
-                       {"source_line", d.source_line}});
+    for (auto& d : result.diagnostics) diags.push_back(diagnostic_to_json(d));
     header["diagnostics"] = diags;
     std::uint64_t bytes = result.image.pixels.size() * sizeof(float);
     if (!send_message(out_fd, header.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) || !write_all(out_fd, &bytes, sizeof bytes) ||
@@ -301,8 +325,7 @@ RenderResult RenderWorker::render(const RenderJob& job) {
     if (outcome == to_string(o)) result.outcome = o;
   result.message = header["message"];
   result.stats = header["stats"];
-  for (auto& d : header["diagnostics"])
-    result.diagnostics.push_back({d["file"], d["line"], d["severity"], d["message"], d["source_line"]});
+  for (auto& d : header["diagnostics"]) result.diagnostics.push_back(diagnostic_from_json(d));
   return result;
 }
 

@@ -1,6 +1,9 @@
 // assemble_shader: the confined #include resolver and #line framing.
 //
-// GLSL has no #include, so we inline files ourselves. GLSL 330's `#line L S` takes an integer
+// GLSL has no #include, so we inline files ourselves, within one shader object: the glue and its
+// lab helpers form one object, each exercise file (with the helpers of its own folder) another,
+// and the renderer links them. Separate objects are the security boundary: a student's #define
+// or #line cannot change how an instructor's file compiles or where its messages point. GLSL 330's `#line L S` takes an integer
 // source-string number S (no file names) and makes the line after the directive line L of string
 // S; every file therefore gets an integer id (0 = the glue). Mesa reports S = 0 for most errors,
 // though (its parser's YYLLOC_DEFAULT resets `source`), so the id is encoded in the line number as
@@ -19,6 +22,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdint>
 #include <fstream>
 #include <optional>
@@ -97,18 +101,58 @@ struct Location {
   throw InputError(message, where.file, where.line);
 }
 
+// A folder whose own name is kept as written: a submission's lab folder that is a link (to the
+// reference, say) is not where it claims to be, so files reached through it fall outside it.
+fs::path confined_root(const fs::path& root) {
+  const fs::path absolute = fs::absolute(root).lexically_normal();
+  const fs::path name = absolute.has_filename() ? absolute.filename() : absolute.parent_path().filename();
+  const fs::path parent = absolute.has_filename() ? absolute.parent_path() : absolute.parent_path().parent_path();
+  return normalized_folder(parent) / name;
+}
+
 class Assembler {
 public:
   explicit Assembler(const IncludeContext& context) : context_(context) {
     if (!context.display_base.empty()) display_base_ = normalized_folder(context.display_base);
     for (const auto& root : context.allowed_roots) allowed_roots_.push_back(normalized_folder(root));
-    // Fail closed but usable: with no roots given, only the lab and the chosen exercise files'
-    // folders are readable, which is what every caller means.
-    if (allowed_roots_.empty()) {
-      allowed_roots_.push_back(normalized_folder(context.lab_dir));
-      for (const auto& [name, file] : context.exercise_files)
-        allowed_roots_.push_back(normalized_folder(file.parent_path()));
+    // Fail closed but usable: with no roots given, only the lab folder is readable.
+    if (allowed_roots_.empty()) allowed_roots_.push_back(normalized_folder(context.lab_dir));
+  }
+
+  // Exercise mode: every frame resolves in the unit's own folder, exercise names are refused.
+  Assembler(const IncludeContext& context, const ExerciseUnit& unit) : context_(context), unit_(&unit) {
+    if (!unit.display_base.empty()) display_base_ = normalized_folder(unit.display_base);
+    allowed_roots_.push_back(confined_root(unit.root));
+  }
+
+  AssembledSource assemble_unit(const std::map<std::string, std::string>& defines) {
+    const ExerciseUnit& unit = *unit_;
+    std::error_code error;
+    const fs::path file = fs::canonical(unit.file, error);
+    const std::string shown = display(fs::absolute(unit.file).lexically_normal());
+    if (error || !fs::is_regular_file(file))
+      refuse({shown, 0}, error.value() == ELOOP ? "this file is a link loop; replace it with a real GLSL file"
+                                                : "cannot open this exercise file; create it (start from the template)");
+    if (!is_inside(file, allowed_roots_.front()))
+      refuse({shown, 0}, fmt::format("this file resolves to {}, outside its folder; keep exercise files there, as "
+                                     "real files, not links", file.string()));
+    const int id = add_file(file, read_lines(file, Location{shown, 0}), unit.confidential);
+    if (!is_version_directive(unit.version_line))
+      refuse({shown, 0}, "the glue shader has no #version line to compile this exercise with");
+    emit(unit.version_line);
+    emit_defines(defines, {shown, 0});
+    for (const auto& declarations : unit.shared_declarations) {
+      const fs::path path = fs::weakly_canonical(declarations, error);
+      const int shared_id = add_file(path, read_lines(path, Location{display(path), 0}), false);
+      emit(fmt::format("#line {} {}", encoded_line(shared_id, 1), shared_id));
+      for (const auto& line : result_.lines[shared_id]) emit(line);
     }
+    if (!unit.other_declarations.empty()) emit_generated("exercise signatures (lab.toml)", unit.other_declarations);
+    emit(fmt::format("#line 1 {}", id));
+    include_stack_.push_back({id, true});
+    inline_lines(id, 0);
+    include_stack_.pop_back();
+    return std::move(result_);
   }
 
   AssembledSource assemble(const fs::path& main_file, const std::map<std::string, std::string>& defines) {
@@ -117,7 +161,7 @@ public:
     if (error || !fs::is_regular_file(main_path))
       throw InputError("cannot open this shader file; check the vertex/fragment names in lab.toml",
                        main_file);
-    const int main_id = add_file(main_path, read_lines(main_path, Location{display(main_path), 0}));
+    const int main_id = add_file(main_path, read_lines(main_path, Location{display(main_path), 0}), false);
     const std::vector<std::string> main_lines = result_.lines[main_id];
 
     // Only blank lines and // comments may come before #version (the driver rejects anything else).
@@ -132,13 +176,7 @@ public:
              "a shader must start with a #version line; add `#version 330 core` as its first line");
 
     for (std::size_t i = 0; i <= version_index; ++i) emit(main_lines[i]);
-    for (const auto& [name, value] : defines) {
-      if (!is_identifier(name) || value.find_first_of("\r\n") != std::string::npos)
-        refuse({result_.display_names[main_id], 0},
-               fmt::format("define `{}` = `{}` is not a GLSL identifier with a one-line value; fix the "
-                           "check's `defines` in lab.toml", name, value));
-      emit(fmt::format("#define {} {}", name, value));
-    }
+    emit_defines(defines, {result_.display_names[main_id], 0});
     if (!defines.empty()) emit(fmt::format("#line {} {}", version_index + 2, main_id));
 
     include_stack_.push_back({main_id, false});
@@ -158,6 +196,27 @@ private:
     result_.text.push_back('\n');
   }
 
+  void emit_defines(const std::map<std::string, std::string>& defines, const Location& where) {
+    for (const auto& [name, value] : defines) {
+      if (!is_identifier(name) || value.find_first_of("\r\n") != std::string::npos)
+        refuse(where, fmt::format("define `{}` = `{}` is not a GLSL identifier with a one-line value; fix the "
+                                  "check's `defines` in lab.toml", name, value));
+      emit(fmt::format("#define {} {}", name, value));
+    }
+  }
+
+  // Text the harness writes (exercise prototypes), framed as a file of its own so a message in it
+  // is located there and not in the student's or the glue's lines.
+  void emit_generated(const std::string& what, const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream stream(text);
+    for (std::string line; std::getline(stream, line);) lines.push_back(line);
+    const fs::path pseudo = fs::path("<generated>") / what / std::to_string(result_.files.size());
+    const int id = add_file(pseudo, lines, false, what);
+    emit(fmt::format("#line {} {}", encoded_line(id, 1), id));
+    for (const auto& line : lines) emit(line);
+  }
+
   std::string display(const fs::path& file) const {
     if (display_base_.empty()) return file.generic_string();
     const fs::path relative = file.lexically_relative(display_base_);
@@ -165,15 +224,17 @@ private:
     return relative.generic_string();
   }
 
-  int add_file(const fs::path& canonical_path, std::vector<std::string> lines) {
+  int add_file(const fs::path& canonical_path, std::vector<std::string> lines, bool confidential,
+               std::string display_name = {}) {
     const auto known = std::find(result_.files.begin(), result_.files.end(), canonical_path);
     if (known != result_.files.end()) return static_cast<int>(known - result_.files.begin());
     if (result_.files.size() >= max_source_files)
       refuse({display(canonical_path), 0}, fmt::format("more than {} distinct included files; include fewer files",
                                                       max_source_files));
     result_.files.push_back(canonical_path);
-    result_.display_names.push_back(display(canonical_path));
+    result_.display_names.push_back(display_name.empty() ? display(canonical_path) : std::move(display_name));
     result_.lines.push_back(std::move(lines));
+    result_.confidential.push_back(confidential);
     return static_cast<int>(result_.files.size()) - 1;
   }
 
@@ -243,9 +304,7 @@ private:
                                 "submission folder; put the file beside the one that includes it", name));
 
     Resolved resolved;
-    if (const auto exercise = context_.exercise_files.find(name); exercise != context_.exercise_files.end()) {
-      resolved = {exercise->second, true};
-    } else if (parent.is_exercise) {
+    if (parent.is_exercise) {
       resolved = {result_.files[parent.id].parent_path() / requested, true};
     } else {
       resolved = {context_.lab_dir / requested, false};
@@ -253,6 +312,8 @@ private:
 
     std::error_code error;
     const fs::path canonical_path = fs::canonical(resolved.path, error);
+    if (error.value() == ELOOP)
+      refuse(where, fmt::format("#include \"{}\" is a link loop; replace it with a real GLSL file", name));
     if (error || !fs::exists(canonical_path))
       refuse(where, fmt::format("#include \"{}\": file not found (looked for {}); check the name, or "
                                 "create the file", name, display(fs::weakly_canonical(resolved.path, error))));
@@ -287,11 +348,22 @@ private:
         emit(line);
         continue;
       }
-      if (id != 0 && is_version_directive(line))
+      if ((id != 0 || unit_) && is_version_directive(line))
         refuse(where, "#version belongs only on the glue shader's first line; remove it from this file");
       const auto name = include_name(line, where);
       if (!name) {
         emit(line);
+        continue;
+      }
+      if (unit_ && std::find(unit_->exercise_file_names.begin(), unit_->exercise_file_names.end(), *name) !=
+                       unit_->exercise_file_names.end())
+        refuse(where, fmt::format("#include \"{}\": exercise files are compiled on their own and linked together; "
+                                  "its functions are already declared for you, remove this #include", *name));
+      if (const auto declared = context_.exercise_declarations.find(*name);
+          !unit_ && declared != context_.exercise_declarations.end()) {
+        result_.exercises_used.push_back(*name);
+        emit_generated(fmt::format("signature of {} (lab.toml)", *name), declared->second);
+        emit(fmt::format("#line {} {}", encoded_line(id, static_cast<int>(index) + 2), id));
         continue;
       }
 
@@ -304,7 +376,7 @@ private:
         refuse(where, fmt::format("#include nesting deeper than {} levels ({}); include fewer levels",
                                   context_.max_depth, include_chain(child.path)));
 
-      const int child_id = add_file(child.path, read_lines(child.path, where));
+      const int child_id = add_file(child.path, read_lines(child.path, where), unit_ && unit_->confidential);
       emit(fmt::format("#line {} {}", encoded_line(child_id, 1), child_id));
       include_stack_.push_back({child_id, child.is_exercise});
       inline_lines(child_id, 0);
@@ -314,6 +386,7 @@ private:
   }
 
   const IncludeContext& context_;
+  const ExerciseUnit* unit_ = nullptr;
   fs::path display_base_;
   std::vector<fs::path> allowed_roots_;
   std::vector<Frame> include_stack_;
@@ -325,6 +398,11 @@ private:
 AssembledSource assemble_shader(const fs::path& main_file, const IncludeContext& context,
                                 const std::map<std::string, std::string>& defines) {
   return Assembler(context).assemble(main_file, defines);
+}
+
+AssembledSource assemble_exercise(const ExerciseUnit& unit, const std::map<std::string, std::string>& defines) {
+  const IncludeContext context{};
+  return Assembler(context, unit).assemble_unit(defines);
 }
 
 }  // namespace shadelab

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <regex>
 #include <sstream>
 
@@ -42,9 +43,19 @@ Diagnostic located(const AssembledSource& source, const std::string& id_text, co
     return diagnostic;
   }
   diagnostic.file = source.display_names[id];
+  // An instructor's file is named, never quoted: its lines are the answers.
+  if (id < source.confidential.size() && source.confidential[id]) {
+    diagnostic.instructor_code = true;
+    return diagnostic;
+  }
   const auto& lines = source.lines[id];
-  if (diagnostic.line >= 1 && static_cast<std::size_t>(diagnostic.line) <= lines.size())
+  const int count = static_cast<int>(lines.size());
+  if (diagnostic.line >= 1 && diagnostic.line <= count) {
     diagnostic.source_line = lines[diagnostic.line - 1];
+    diagnostic.excerpt_first = std::max(1, diagnostic.line - 3);
+    for (int n = diagnostic.excerpt_first; n <= std::min(count, diagnostic.line + 2); ++n)
+      diagnostic.excerpt.push_back(lines[n - 1]);
+  }
   return diagnostic;
 }
 
@@ -54,6 +65,7 @@ std::string Diagnostic::format() const {
   std::string text;
   if (!file.empty()) text = line > 0 ? fmt::format("{}:{}: ", file, line) : fmt::format("{}: ", file);
   text += fmt::format("{}: {}", severity.empty() ? "error" : severity, message);
+  if (instructor_code) text += " (in instructor code, not shown)";
   if (!source_line.empty()) text += "\n    " + source_line;
   return text;
 }

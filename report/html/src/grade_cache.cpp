@@ -60,7 +60,6 @@ SubmissionResult grade_with_cache(const GradeCacheOptions& options, bool* reused
     if (same_key && !error && made > grader_built) {
       if (reused) *reused = true;
       SubmissionResult result = load_grade_json(grade_file, name);
-      result.source_roots = {base.root, base.submission.parent_path(), fs::current_path()};
       return result;
     }
   }
@@ -89,7 +88,6 @@ SubmissionResult grade_with_cache(const GradeCacheOptions& options, bool* reused
   fs::rename(partial, folder);
   if (reused) *reused = false;
   SubmissionResult loaded = load_grade_json(grade_file, name);
-  loaded.source_roots = {base.root, base.submission.parent_path(), fs::current_path()};
   return loaded;
 }
 

@@ -170,38 +170,23 @@ fs::path image_path(const SubmissionResult& submission, const json& relative) {
   return p.is_absolute() ? p : submission.image_dir / p;
 }
 
-// The lines around a diagnostic, read from the submission when the file can be found.
-std::string excerpt_html(const SubmissionResult& submission, const json& diagnostic) {
-  const std::string file = json_string(diagnostic, "file");
+// The lines around a diagnostic, as the grader recorded them. Never read from disk: the grader
+// records lines of the student's own and the lab's files only, so no instructor file (reference
+// answer) can reach a page, whatever path a diagnostic names.
+std::string excerpt_html(const json& diagnostic) {
   const int line = int(json_number(diagnostic, "line", 0));
-  std::vector<std::string> lines;
-  if (diagnostic.contains("excerpt")) {
-    const json& e = diagnostic["excerpt"];
-    if (e.is_string()) {
-      std::istringstream in(e.get<std::string>());
-      for (std::string l; std::getline(in, l);) lines.push_back(l);
-      std::string out;
-      for (const auto& l : lines) out += escape_html(l) + "\n";
-      return out;
-    }
-  }
-  if (!file.empty() && line > 0) {
-    std::vector<fs::path> candidates;
-    for (const auto& root : submission.source_roots) candidates.push_back(root / file);
-    candidates.push_back(fs::path(file));
-    for (const auto& candidate : candidates) {
-      std::ifstream in(candidate);
-      if (!in) continue;
-      for (std::string l; std::getline(in, l);) lines.push_back(l);
-      break;
-    }
-  }
   std::string out;
-  if (!lines.empty() && line > 0 && line <= int(lines.size())) {
-    const int first = std::max(1, line - 3), last = std::min(int(lines.size()), line + 2);
-    for (int n = first; n <= last; ++n) {
-      std::string text = fmt::format("<span class=\"ln\">{:>4} |</span> {}", n, escape_html(lines[n - 1]));
+  if (diagnostic.value("instructor_code", false)) return out;
+  const json excerpt = diagnostic.value("excerpt", json::object());
+  const int first = excerpt.is_object() ? int(json_number(excerpt, "first_line", 0)) : 0;
+  const json lines = excerpt.is_object() ? excerpt.value("lines", json::array()) : json::array();
+  if (first > 0 && lines.is_array() && !lines.empty()) {
+    int n = first;
+    for (const auto& l : lines) {
+      std::string text = fmt::format("<span class=\"ln\">{:>4} |</span> {}", n,
+                                     escape_html(l.is_string() ? l.get<std::string>() : std::string()));
       out += n == line ? "<span class=\"hit\">" + text + "</span>\n" : text + "\n";
+      ++n;
     }
     return out;
   }
@@ -226,7 +211,7 @@ void write_diagnostics(Page& page, const SubmissionResult& submission, const jso
                                escape_html(location), location.empty() ? "" : ": ",
                                escape_html(json_string(d, "severity", "error")),
                                escape_html(json_string(d, "message")));
-      page.html += excerpt_html(submission, d);
+      page.html += excerpt_html(d);
     }
     page.html += "</pre>";
   }
@@ -677,7 +662,6 @@ SubmissionResult load_grade_json(const fs::path& grade_json, std::string name) {
   if (name.empty()) name = folder.filename().string();
   result.name = fs::path(name).filename().string();
   if (result.name.empty()) result.name = name;
-  result.source_roots = {folder};
   return result;
 }
 

@@ -17,7 +17,6 @@ struct SubmissionResult {
   std::string name;                            // page name: submissions/<name>.html
   nlohmann::json grade;                        // "shadelab.grade/1"
   std::filesystem::path image_dir;             // the grade's image paths are relative to this
-  std::vector<std::filesystem::path> source_roots;  // where diagnostics' file names resolve (excerpts)
 };
 
 // Reads a saved grade result; its images resolve against the file's own folder (or its

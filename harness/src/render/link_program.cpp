@@ -1,0 +1,142 @@
+// link_program: shader objects -> one GL program, with honest messages.
+#include "render/link_program.hpp"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <regex>
+
+#include "shadelab/error.hpp"
+
+namespace shadelab {
+
+namespace {
+
+std::string info_log(GLuint object, bool is_program) {
+  GLint length = 0;
+  if (is_program) glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
+  else glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+  std::string log(std::size_t(std::max(length, 1)), '\0');
+  if (is_program) glGetProgramInfoLog(object, length, nullptr, log.data());
+  else glGetShaderInfoLog(object, length, nullptr, log.data());
+  return log.c_str();
+}
+
+struct Object {
+  const ShaderObjectSource* source;
+  GLuint id = 0;
+  std::vector<Diagnostic> diagnostics;
+};
+
+bool is_instructor_object(const ShaderObjectSource& object) {
+  return object.exercise_file.empty() || (!object.source.confidential.empty() && object.source.confidential[0]);
+}
+
+// The function names an exercise's signature declares ("vec3 f(vec2 uv); float g()" -> f, g).
+std::vector<std::string> function_names(const ExerciseSpec& exercise) {
+  static const std::regex name_before_paren(R"(([A-Za-z_][A-Za-z0-9_]*)\s*\()");
+  std::vector<std::string> names;
+  const std::string text = exercise.declarations();
+  for (std::sregex_iterator it(text.begin(), text.end(), name_before_paren), end; it != end; ++it)
+    names.push_back((*it)[1]);
+  return names;
+}
+
+// Linker messages name functions, not lines. One that names an exercise's function is about the
+// file that must define it: say so there, with the signature it must have.
+// Any other linker message is the student's doing when one student file is linked (an isolated
+// check): instructor objects link with each other on their own.
+void locate_link_messages(std::vector<Diagnostic>& diagnostics, const std::vector<Object>& objects, const Lab& lab) {
+  static const std::regex quoted_name(R"(`([A-Za-z_][A-Za-z0-9_]*)')");
+  std::vector<const Object*> student_objects;
+  for (const Object& o : objects)
+    if (!is_instructor_object(*o.source)) student_objects.push_back(&o);
+  for (Diagnostic& d : diagnostics) {
+    if (!d.file.empty()) continue;
+    std::smatch match;
+    if (!std::regex_search(d.message, match, quoted_name)) match = std::smatch();
+    if (student_objects.size() == 1) d.file = student_objects.front()->source->source.display_names[0];
+    if (match.empty()) continue;
+    for (const ExerciseSpec& exercise : lab.exercises) {
+      const auto names = function_names(exercise);
+      if (std::find(names.begin(), names.end(), match[1].str()) == names.end()) continue;
+      const auto owner = std::find_if(objects.begin(), objects.end(),
+                                      [&](const Object& o) { return o.source->exercise_file == exercise.file; });
+      if (owner == objects.end() || is_instructor_object(*owner->source)) {
+        d.message += fmt::format(" (`{}` belongs to exercise {}: define only this exercise's functions here)",
+                                 match[1].str(), exercise.name);
+        break;
+      }
+      d.file = owner->source->source.display_names[0];
+      d.message += fmt::format(" (this file must define `{}` with exactly this name, return type and parameter "
+                               "types, as the lab README says)", exercise.signature);
+      break;
+    }
+  }
+}
+
+[[noreturn]] void instructor_error(const Object& object) {
+  const Diagnostic* first = object.diagnostics.empty() ? nullptr : &object.diagnostics.front();
+  const std::string what = object.source->exercise_file.empty() ? "the lab's glue shader" : "an instructor's exercise file";
+  throw InputError(fmt::format("{} does not compile: {}; fix this file (it is not the student's)", what,
+                               first ? first->message : std::string("no message from the driver")),
+                   first && !first->file.empty() ? first->file : object.source->source.display_names[0],
+                   first ? first->line : 0);
+}
+
+}  // namespace
+
+CompiledProgram link_program(const ProgramSources& sources, const Lab& lab) {
+  std::vector<Object> compiled, failed;
+  for (const ShaderObjectSource& source : sources.objects) {
+    Object object{&source, 0, {}};
+    object.id = glCreateShader(source.type);
+    const char* text = source.source.text.c_str();
+    glShaderSource(object.id, 1, &text, nullptr);
+    glCompileShader(object.id);
+    GLint ok = 0;
+    glGetShaderiv(object.id, GL_COMPILE_STATUS, &ok);
+    if (ok) {
+      compiled.push_back(object);
+      continue;
+    }
+    object.diagnostics = map_diagnostics(info_log(object.id, false), source.source);
+    glDeleteShader(object.id);
+    failed.push_back(std::move(object));
+  }
+  auto release = [&] {
+    for (const Object& o : compiled) glDeleteShader(o.id);
+  };
+  for (const Object& o : failed)
+    if (is_instructor_object(*o.source)) {
+      release();
+      instructor_error(o);
+    }
+
+  CompiledProgram result;
+  GLuint program = glCreateProgram();
+  for (const Object& o : compiled) glAttachShader(program, o.id);
+  glLinkProgram(program);
+  GLint linked = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &linked);
+  if (linked) {
+    result.id = program;  // a file that did not compile was not needed by this draw
+  } else if (!failed.empty()) {
+    // The link failed for want of what did not compile: the compile errors are the cause.
+    for (const Object& o : failed) result.diagnostics.insert(result.diagnostics.end(), o.diagnostics.begin(), o.diagnostics.end());
+    result.failure = "compile error";
+    glDeleteProgram(program);
+  } else {
+    const std::string log = info_log(program, true);
+    result.failure = fmt::format("link error: {}", log);
+    result.diagnostics = map_diagnostics(log, AssembledSource{});
+    locate_link_messages(result.diagnostics, compiled, lab);
+    glDeleteProgram(program);
+  }
+  release();  // attached objects live on with the program
+  return result;
+}
+
+}  // namespace shadelab
