@@ -132,6 +132,7 @@ public:
     const std::string shown = display(fs::absolute(unit.file).lexically_normal());
     if (error || !fs::is_regular_file(file))
       refuse({shown, 0}, error.value() == ELOOP ? "this file is a link loop; replace it with a real GLSL file"
+                         : unit.confidential    ? "cannot open this instructor file; restore it (lab.toml names it)"
                                                 : "cannot open this exercise file; create it (start from the template)");
     if (!is_inside(file, allowed_roots_.front()))
       refuse({shown, 0}, fmt::format("this file resolves to {}, outside its folder; keep exercise files there, as "
