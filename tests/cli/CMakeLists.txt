@@ -16,3 +16,13 @@ add_test(NAME cli.reference_never_quoted
                  ${CMAKE_CURRENT_BINARY_DIR}/work/reference_never_quoted
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.reference_never_quoted PROPERTIES LABELS cli TIMEOUT 180)
+
+# Exercise objects linked per draw: an unused broken or clashing file costs nothing, a wrong
+# signature is located in the student's file.
+foreach(case unused_file_costs_nothing wrong_signature_located)
+  add_test(NAME cli.${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/linking_cases.sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/work/${case} ${case}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 120)
+endforeach()

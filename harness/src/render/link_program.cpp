@@ -86,6 +86,75 @@ void locate_link_messages(std::vector<Diagnostic>& diagnostics, const std::vecto
                    first ? first->line : 0);
 }
 
+// Links `chosen`; the program, or 0 with the linker's log in `log`.
+GLuint try_link(const std::vector<const Object*>& chosen, std::string& log) {
+  GLuint program = glCreateProgram();
+  for (const Object* o : chosen) glAttachShader(program, o->id);
+  glLinkProgram(program);
+  GLint linked = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &linked);
+  if (linked) return program;
+  log = info_log(program, true);
+  glDeleteProgram(program);
+  return 0;
+}
+
+// Linking every object failed. Link only what the glue really calls instead: start from the
+// glue objects and add the exercise objects that define each function the linker reports
+// missing. A file this draw does not call (broken, or defining a clashing function) then costs
+// nothing, as when the glue's #if leaves its #include out; one it calls is the cause, named.
+CompiledProgram link_what_is_called(const std::vector<Object>& compiled, const std::vector<Object>& failed,
+                                    const std::string& full_log, const Lab& lab) {
+  static const std::regex unresolved(R"(unresolved reference to function `([A-Za-z_][A-Za-z0-9_]*)')");
+  std::vector<const Object*> needed, needed_failed;
+  for (const Object& o : compiled)
+    if (o.source->exercise_file.empty()) needed.push_back(&o);
+  CompiledProgram result;
+  std::string log;
+  bool grew = false;
+  for (;;) {
+    if ((result.id = try_link(needed, log))) return result;
+    std::vector<std::string> files;  // exercise files that define a missing function
+    for (std::sregex_iterator it(log.begin(), log.end(), unresolved), end; it != end; ++it)
+      for (const ExerciseSpec& exercise : lab.exercises) {
+        const auto names = function_names(exercise);
+        if (std::find(names.begin(), names.end(), (*it)[1].str()) != names.end()) files.push_back(exercise.file);
+      }
+    bool added = false;
+    auto take = [&](const std::vector<Object>& objects, std::vector<const Object*>& into) {
+      for (const Object& o : objects)
+        if (std::find(files.begin(), files.end(), o.source->exercise_file) != files.end() &&
+            std::find(into.begin(), into.end(), &o) == into.end())
+          into.push_back(&o), added = true;
+    };
+    take(compiled, needed);
+    take(failed, needed_failed);
+    if (!needed_failed.empty()) {
+      // The draw calls a file that does not compile: its compile errors are the cause.
+      for (const Object* o : needed_failed)
+        result.diagnostics.insert(result.diagnostics.end(), o->diagnostics.begin(), o->diagnostics.end());
+      result.failure = "compile error";
+      return result;
+    }
+    if (!added) break;
+    grew = true;
+  }
+  if (!grew && !failed.empty()) {
+    // A driver whose messages we cannot read: what did not compile is the likeliest cause.
+    for (const Object& o : failed) result.diagnostics.insert(result.diagnostics.end(), o.diagnostics.begin(), o.diagnostics.end());
+    result.failure = "compile error";
+    return result;
+  }
+  // Not a missing function: the linker's own words (those of the full link if nothing was found).
+  const std::string& shown = grew ? log : full_log;
+  result.failure = fmt::format("link error: {}", shown);
+  result.diagnostics = map_diagnostics(shown, AssembledSource{});
+  std::vector<Object> linked;
+  for (const Object* o : needed) linked.push_back(*o);
+  locate_link_messages(result.diagnostics, linked, lab);
+  return result;
+}
+
 }  // namespace
 
 CompiledProgram link_program(const ProgramSources& sources, const Lab& lab) {
@@ -106,36 +175,19 @@ CompiledProgram link_program(const ProgramSources& sources, const Lab& lab) {
     glDeleteShader(object.id);
     failed.push_back(std::move(object));
   }
-  auto release = [&] {
-    for (const Object& o : compiled) glDeleteShader(o.id);
-  };
   for (const Object& o : failed)
     if (is_instructor_object(*o.source)) {
-      release();
+      for (const Object& c : compiled) glDeleteShader(c.id);
       instructor_error(o);
     }
 
   CompiledProgram result;
-  GLuint program = glCreateProgram();
-  for (const Object& o : compiled) glAttachShader(program, o.id);
-  glLinkProgram(program);
-  GLint linked = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &linked);
-  if (linked) {
-    result.id = program;  // a file that did not compile was not needed by this draw
-  } else if (!failed.empty()) {
-    // The link failed for want of what did not compile: the compile errors are the cause.
-    for (const Object& o : failed) result.diagnostics.insert(result.diagnostics.end(), o.diagnostics.begin(), o.diagnostics.end());
-    result.failure = "compile error";
-    glDeleteProgram(program);
-  } else {
-    const std::string log = info_log(program, true);
-    result.failure = fmt::format("link error: {}", log);
-    result.diagnostics = map_diagnostics(log, AssembledSource{});
-    locate_link_messages(result.diagnostics, compiled, lab);
-    glDeleteProgram(program);
-  }
-  release();  // attached objects live on with the program
+  std::vector<const Object*> everything;
+  for (const Object& o : compiled) everything.push_back(&o);
+  std::string full_log;
+  result.id = try_link(everything, full_log);
+  if (!result.id) result = link_what_is_called(compiled, failed, full_log, lab);
+  for (const Object& o : compiled) glDeleteShader(o.id);  // attached objects live on with the program
   return result;
 }
 

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Exercise files are separate shader objects linked per draw: one file's mistake costs only the
+# checks whose programs call it, and linker messages land in the student's file.
+# Usage: linking_cases.sh SHADELAB PROJECT_ROOT WORKDIR CASE
+set -uo pipefail
+shadelab=$1 project=$2 work=$3 case=$4
+fail() { echo "FAIL: $*"; exit 1; }
+json_get() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$@"; }
+check_points() { # JSON CHECK -> "points/max"
+  json_get "$1" "[f\"{c['points']}/{c['max_points']}\" for l in d['labs'] for c in l['checks'] if c['name'] == '$2'][0]"
+}
+rm -rf "$work" && mkdir -p "$work"
+sub=$work/sub
+case $case in
+  unused_file_costs_nothing)
+    # parallax_limited is right; steep_parallax also defines parallax_uv_limited (a clash at
+    # link time) and parallax_occlusion does not compile. Neither is called by the offset
+    # limiting checks, so those keep full points; the checks that call them lose theirs.
+    mkdir -p "$sub/parallax" && cp "$project"/student/parallax/*.glsl "$sub/parallax/"
+    cp "$project/reference/parallax/parallax_limited.glsl" "$sub/parallax/"
+    cat "$project/reference/parallax/parallax_limited.glsl" >> "$sub/parallax/steep_parallax.glsl"
+    echo "vec2 broken( {" >> "$sub/parallax/parallax_occlusion.glsl"
+    "$shadelab" grade --root "$project" --submission "$sub" --lab parallax --cache "$work/cache" --json "$work/g.json" > "$work/out.txt" 2>&1 \
+      || { cat "$work/out.txt"; fail "grade failed"; }
+    for c in parallax_limited parallax_limited_probe; do
+      [ "$(check_points "$work/g.json" $c)" = "2.0/2.0" ] || [ "$(check_points "$work/g.json" $c)" = "1.0/1.0" ] \
+        || { cat "$work/out.txt"; fail "$c lost points for files it does not call"; }
+    done
+    [ "$(check_points "$work/g.json" parallax_occlusion)" = "0.0/1.0" ] || fail "the broken file's own check must fail"
+    grep -qF "sub/parallax/parallax_occlusion.glsl:" "$work/out.txt" || { cat "$work/out.txt"; fail "compile error not located"; } ;;
+  wrong_signature_located)
+    # A parameter of the wrong type: the glue's call finds no such function at link time. The
+    # message is in the student's file and says which signature is expected.
+    mkdir -p "$sub/bidon" && cp "$project"/reference/bidon/*.glsl "$sub/bidon/"
+    sed -i 's/vec3 light_color, vec3 weights,/vec3 light_color, vec4 weights,/' "$sub/bidon/phong_per_material.glsl"
+    grep -q "vec4 weights" "$sub/bidon/phong_per_material.glsl" || fail "the signature was not changed"
+    "$shadelab" grade --root "$project" --submission "$sub" --lab bidon --cache "$work/cache" --json "$work/g.json" > "$work/out.txt" 2>&1 \
+      || { cat "$work/out.txt"; fail "grade failed"; }
+    [ "$(json_get "$work/g.json" "[c for l in d['labs'] for c in l['checks'] if c['name'] == 'phong_per_material'][0]['diagnostics'][0]['file'].endswith('sub/bidon/phong_per_material.glsl')")" = True ] \
+      || { cat "$work/out.txt"; fail "the link error is not located in the student's file"; }
+    grep -qF "must define \`vec3 phong_per_material(vec3 normal" "$work/out.txt" || { cat "$work/out.txt"; fail "no expected signature"; }
+    [ "$(check_points "$work/g.json" blend_albedo)" = "2.0/2.0" ] || fail "blend_albedo must keep its points" ;;
+  *) fail "unknown case $case" ;;
+esac
+echo "PASS: $case"
