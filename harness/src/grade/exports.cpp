@@ -1,35 +1,13 @@
 // The grade result in the formats instructors' tools read: CSV (spreadsheets), JUnit XML (CI
-// dashboards), Gradescope's results.json. All derive from the one JSON result.
+// dashboards), Gradescope's results.json. All derive from the one JSON result; every string goes
+// through shadelab/text.hpp, so a student's control bytes never reach a spreadsheet or a parser.
 #include <fmt/format.h>
 
 #include "shadelab/grade.hpp"
+#include "shadelab/text.hpp"
 
 namespace shadelab {
 
-namespace {
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 std::string grade_to_csv(const nlohmann::json& grade) {
   std::string out = "submission,lab,check,exercise,status,points,max_points,bonus,message\n";
@@ -38,7 +16,7 @@ std::string grade_to_csv(const nlohmann::json& grade) {
     for (auto& c : lab["checks"])
       out += fmt::format("{},{},{},{},{},{:.4f},{:.4f},{},{}\n", csv_field(submission),
                          csv_field(lab["lab"].get<std::string>()), csv_field(c["name"].get<std::string>()),
-                         csv_field(c["exercise"].get<std::string>()), c["status"].get<std::string>(),
+                         csv_field(c["exercise"].get<std::string>()), csv_field(c["status"].get<std::string>()),
                          c["points"].get<double>(), c["max_points"].get<double>(), c["bonus"].get<bool>() ? 1 : 0,
                          csv_field(c["message"].get<std::string>()));
   return out;
@@ -54,18 +32,18 @@ std::string grade_to_junit(const nlohmann::json& grade) {
       skipped += st == "skip";
     }
     out += fmt::format("  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\" skipped=\"{}\">\n",
-                       xml_escape(lab["lab"].get<std::string>()), lab["checks"].size(), failures, skipped);
+                       escape_markup(lab["lab"].get<std::string>()), lab["checks"].size(), failures, skipped);
     for (auto& c : lab["checks"]) {
       std::string st = c["status"], msg = c["message"];
-      out += fmt::format("    <testcase classname=\"{}\" name=\"{}\">", xml_escape(lab["lab"].get<std::string>()),
-                         xml_escape(c["name"].get<std::string>()));
+      out += fmt::format("    <testcase classname=\"{}\" name=\"{}\">", escape_markup(lab["lab"].get<std::string>()),
+                         escape_markup(c["name"].get<std::string>()));
       if (st == "fail" || st == "timeout" || st == "crash")
-        out += fmt::format("<failure type=\"{}\" message=\"{}\">{:.2f}/{:.2f} points</failure>", st, xml_escape(msg),
+        out += fmt::format("<failure type=\"{}\" message=\"{}\">{:.2f}/{:.2f} points</failure>", escape_markup(st), escape_markup(msg),
                            c["points"].get<double>(), c["max_points"].get<double>());
       else if (st == "skip")
-        out += fmt::format("<skipped message=\"{}\"/>", xml_escape(msg));
+        out += fmt::format("<skipped message=\"{}\"/>", escape_markup(msg));
       else if (st == "warn")
-        out += fmt::format("<system-out>warn: {}</system-out>", xml_escape(msg));
+        out += fmt::format("<system-out>warn: {}</system-out>", escape_markup(msg));
       out += "</testcase>\n";
     }
     out += "  </testsuite>\n";
@@ -82,7 +60,7 @@ nlohmann::json grade_to_gradescope(const nlohmann::json& grade) {
                        {"score", c["points"]},
                        {"max_score", c["bonus"].get<bool>() ? 0.0 : c["max_points"].get<double>()},
                        {"status", st == "pass" || st == "warn" ? "passed" : "failed"},
-                       {"output", c["message"]}});
+                       {"output", printable(c["message"].get<std::string>())}});
     }
   return {{"score", grade["score"]}, {"tests", tests}};
 }

@@ -8,7 +8,8 @@
 
 namespace shadelab::report {
 
-// &, <, >, " and ' as entities: safe in text and in quoted attributes.
+// shadelab::escape_markup: control bytes and invalid UTF-8 made printable, then &, <, >, " and '
+// as entities: safe in text and in quoted attributes.
 std::string escape_html(std::string_view text);
 // RFC 4648 base64 (hand-written: the project's dependencies have no base64 encoder).
 std::string base64(std::string_view bytes);
