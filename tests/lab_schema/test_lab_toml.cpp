@@ -143,6 +143,17 @@ int main() {
   expect_error(base, "bad_texture_size", "size = 64", "size = -4", {"between 1 and 8192"}, 0);
   expect_error(base, "nan_uniform", "height_scale = 0.05", "height_scale = nan", {"finite"}, 0);
 
+  // Values that cannot grade: negative points, a field of view outside (0, 180), no view direction.
+  expect_error(base, "negative_points", "points = 3.0", "points = -1.0", {"'points'", ">= 0"}, 48);
+  expect_error(base, "fov_zero", "eye = [0.0, 0.0, 2.0]", "eye = [0.0, 0.0, 2.0]\nfov = 0.0", {"'fov'", "(0, 180)"}, 23);
+  expect_error(base, "fov_180", "eye = [0.0, 0.0, 2.0]", "eye = [0.0, 0.0, 2.0]\nfov = 180.0", {"'fov'", "(0, 180)"}, 23);
+  expect_error(base, "eye_is_target", "eye = [0.0, 0.0, 2.0]", "eye = [0.0, 0.0, 0.0]", {"'eye'", "equals the target"}, 22);
+  expect_error(base, "random_fov", "polar_deg = [0.0, 60.0]", "polar_deg = [0.0, 60.0]\nfov = 190.0",
+               {"'fov'", "[random_views]", "(0, 180)"}, 26);
+  expect_error(base, "random_distance", "polar_deg = [0.0, 60.0]", "polar_deg = [0.0, 60.0]\ndistance = [0.0, 2.0]",
+               {"'distance'", "> 0"}, 26);
+  EXPECT(lab.views.at("front").line == 21, "a view knows its line in lab.toml: {}", lab.views.at("front").line);
+
   // A missing lab.toml names the folder.
   try {
     load_lab(base / "nowhere");

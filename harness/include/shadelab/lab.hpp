@@ -41,6 +41,7 @@ struct ViewSpec {
   float fov_deg = 45.0f;
   std::optional<glm::vec3> light;
   nlohmann::json params = nlohmann::json::object();
+  int line = 0;                                       // of its [views.<name>] table in lab.toml
 };
 
 // Ranges seeded random views are drawn from.
@@ -49,6 +50,7 @@ struct RandomViewSpec {
   std::array<float, 2> polar_deg{0, 70}, azimuth_deg{0, 360}, distance{2, 2};
   float fov_deg = 45.0f;
   nlohmann::json param_ranges = nlohmann::json::object();   // uniform → [min, max]
+  int line = 0;                                              // of [random_views] in lab.toml
 };
 
 // One draw of a program: mesh, glue shaders, state.

@@ -230,6 +230,12 @@ void check_scalar_json(TableReader& r, const std::string& key, const nlohmann::j
   }
 }
 
+// A perspective needs 0 < fov < 180 degrees: 0 divides by zero, 180 and more flips the image.
+void check_fov(TableReader& r, float fov_deg) {
+  if (!(fov_deg > 0.0f && fov_deg < 180.0f))
+    r.fail("fov", fmt::format("{} is outside (0, 180): give the vertical field of view in degrees, e.g. 45", fov_deg));
+}
+
 RenderStep read_step(const toml::node& node, const fs::path& file, const std::string& where) {
   const toml::table* t = node.as_table();
   if (!t) throw InputError(fmt::format("{} must be a table {{ label = ..., defines = ... }}", where), file, line_of(node));
@@ -394,9 +400,14 @@ Lab load_lab(const fs::path& lab_dir_in) {
     v.target = r.vec3("target", v.target);
     v.up = r.vec3("up", v.up);
     v.fov_deg = float(r.num("fov", v.fov_deg));
+    check_fov(r, v.fov_deg);
     if (r.node("light")) v.light = r.vec3("light", glm::vec3(0));
     v.params = r.json_table("params");
     check_scalar_json(r, "params", v.params);
+    v.line = r.line();
+    // eye = target has no viewing direction: normalize() would make NaN and every check below pass.
+    if (glm::length(v.target - v.eye) < 1e-6f)
+      r.fail(r.node("eye") ? "eye" : "target", "equals the target: the camera has no direction; move the eye away");
     if (glm::length(glm::cross(glm::normalize(v.target - v.eye), v.up)) < 1e-4f)
       r.fail("up", "is parallel to the viewing direction; pick another up vector");
     lab.views[name] = v;
@@ -415,6 +426,10 @@ Lab load_lab(const fs::path& lab_dir_in) {
     pair("azimuth_deg", s.azimuth_deg);
     pair("distance", s.distance);
     s.fov_deg = float(r.num("fov", s.fov_deg));
+    check_fov(r, s.fov_deg);
+    if (s.distance[0] <= 0 || s.distance[1] <= 0)
+      r.fail("distance", "must be > 0 (at distance 0 the eye sits on the target)");
+    s.line = r.line();
     s.param_ranges = r.json_table("params");
     for (auto& [n, v] : s.param_ranges.items())
       if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
@@ -497,6 +512,7 @@ Lab load_lab(const fs::path& lab_dir_in) {
     c.compare = r.str("compare", "image");
     if (c.compare != "image" && c.compare != "values") r.fail("compare", "use image or values");
     c.points = r.num("points", 1.0);
+    if (c.points < 0) r.fail("points", "must be >= 0 (a check cannot take points away)");
     c.bonus = r.boolean("bonus", false);
     c.hint = r.str("hint");
     c.require = read_thresholds(r, "require");
