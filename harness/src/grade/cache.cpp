@@ -22,16 +22,28 @@ std::string RenderCache::fingerprint(const std::vector<fs::path>& folders) const
   std::uint64_t h = fnv1a(kRendererVersion);
   for (auto& folder : folders) {
     if (!fs::is_directory(folder)) continue;
-    std::vector<fs::path> files;
-    for (auto& e : fs::recursive_directory_iterator(folder))
-      if (e.is_regular_file()) files.push_back(e.path());
+    std::vector<fs::path> files, links;
+    // A link that cannot be followed (a loop, a dangling target) is hashed by where it points:
+    // it is the student's to explain in a verdict, not a reason to stop grading.
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(folder, ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec)) {
+      std::error_code status_error;
+      if (it->is_regular_file(status_error)) files.push_back(it->path());
+      else if (status_error && it->is_symlink(status_error)) links.push_back(it->path());
+    }
     std::sort(files.begin(), files.end());
+    std::sort(links.begin(), links.end());
     for (auto& f : files) {
       std::ifstream in(f, std::ios::binary);
       std::stringstream ss;
       ss << in.rdbuf();
       h = fnv1a(fs::relative(f, folder).string(), h);
       h = fnv1a(ss.str(), h);
+    }
+    for (auto& l : links) {
+      h = fnv1a("link:" + l.lexically_relative(folder).string(), h);  // relative() would follow the loop
+      h = fnv1a(fs::read_symlink(l, ec).string(), h);
     }
   }
   return fmt::format("{:016x}", h);
