@@ -33,6 +33,11 @@ struct GradeOptions {
   bool sweeps = false;                        // also run the lab's [[sweeps]]
 };
 
+// The least --memory-mb at which the render worker starts and renders the bundled labs' reference
+// on this machine (it grows with llvmpipe's thread count): kWorkerMemoryBaseMb + per thread.
+inline constexpr std::size_t kWorkerMemoryBaseMb = 1024, kWorkerMemoryPerThreadMb = 80;
+std::size_t worker_memory_floor_mb();
+
 // Runs every check of the selected labs; never throws for a student's mistake (those are
 // verdicts); throws InputError for bad input (lab.toml, paths) and InternalError for harness bugs.
 // The result follows the schema "shadelab.grade/1" (see README): submission, score, max_score,

@@ -22,6 +22,7 @@
 #include "shadelab/lab.hpp"
 #include "shadelab/metrics.hpp"
 #include "shadelab/render.hpp"
+#include "shadelab/text.hpp"
 #include "grade/cache.hpp"
 
 namespace shadelab {
@@ -48,16 +49,36 @@ Status worse(Status a, Status b) {
 std::string content_fingerprint(const std::vector<fs::path>& folders) { return RenderCache({}).fingerprint(folders); }
 
 void write_text_atomically(const fs::path& path, const std::string& text) {
-  if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  std::error_code ec;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  if (ec) throw InputError(fmt::format("cannot create the folder {}: {}", path.parent_path().string(), ec.message()), path);
   fs::path tmp = path;
   tmp += fmt::format(".tmp{}.{}", ::getpid(), std::hash<std::thread::id>{}(std::this_thread::get_id()));
+  // Whatever fails, the temp file goes: a failed write leaves nothing behind.
+  auto give_up = [&](const std::string& why) {
+    fs::remove(tmp, ec);
+    throw InputError(why, path);
+  };
   {
     std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw InputError("cannot write here (check the folder exists and is writable)", path);
+    if (!out) give_up("cannot write here (check the folder exists and is writable)");
     out << text;
-    if (!out) throw InputError("write failed (disk full?)", path);
+    if (!out.flush()) give_up("write failed (disk full?)");
   }
-  fs::rename(tmp, path);
+  fs::rename(tmp, path, ec);
+  if (ec) give_up(fmt::format("cannot replace this file: {}", ec.message()));
+}
+
+std::size_t worker_memory_floor_mb() {
+  // llvmpipe starts one rasteriser thread per core (LP_NUM_THREADS overrides, Mesa caps it),
+  // and each costs address space. Measured with the reference submission on the bundled labs
+  // (RLIMIT_AS, cold caches, 2 cores): 928 MB fails (bad_alloc generating caillou's caustics),
+  // 1024 MB passes; LP_NUM_THREADS=16 adds ~70 MB a thread (the tiny lab needs ~1700 MB, the
+  // bundled labs pass at 2048). The floor, 1024 + 80 per thread, keeps a margin over both.
+  unsigned threads = std::thread::hardware_concurrency();
+  if (const char* env = std::getenv("LP_NUM_THREADS")) threads = unsigned(std::max(0, std::atoi(env)));
+  threads = std::min(threads, 32u);
+  return kWorkerMemoryBaseMb + kWorkerMemoryPerThreadMb * threads;
 }
 
 void write_json_atomically(const fs::path& path, const nlohmann::json& value) {
@@ -72,6 +93,7 @@ using Clock = std::chrono::steady_clock;
 // A graded view: a camera, a light and the uniforms in effect.
 struct ViewInstance {
   std::string name;
+  int line = 0;          // lab.toml line of the view's table (or of [random_views])
   Camera camera;
   glm::vec3 light;
   nlohmann::json uniforms = nlohmann::json::object();
@@ -108,7 +130,7 @@ std::vector<ViewInstance> expand_views(const Lab& lab, const CheckSpec& check, s
   std::vector<ViewInstance> base;
   for (auto& name : check.views) {
     const ViewSpec& v = lab.views.at(name);
-    ViewInstance vi{name, {v.eye, v.target, v.up, v.fov_deg}, v.light.value_or(lab.light_position), v.params};
+    ViewInstance vi{name, v.line, {v.eye, v.target, v.up, v.fov_deg}, v.light.value_or(lab.light_position), v.params};
     base.push_back(vi);
   }
   if (check.random_views > 0) {
@@ -124,6 +146,7 @@ std::vector<ViewInstance> expand_views(const Lab& lab, const CheckSpec& check, s
       glm::vec3 dir = std::cos(polar) * axis + std::sin(polar) * (std::cos(az) * e1 + std::sin(az) * e2);
       ViewInstance vi;
       vi.name = fmt::format("random{}", i + 1);
+      vi.line = r.line;
       vi.camera = {r.target + dist * dir, r.target, pick_up(dir), r.fov_deg};
       vi.light = lab.light_position;
       for (auto& [k, range] : r.param_ranges.items()) {
@@ -183,6 +206,35 @@ RenderJob make_render_job(const Lab& lab, const fs::path& reference_dir, const f
 }
 
 namespace {
+
+// A reference render that failed: the instructor's input (a reference exercise or a glue shader
+// that does not compile, a lab.toml the renderer refuses) is bad input, exit 2, located at the
+// file and line; only a timeout, a crash or an internal error is the harness's problem.
+[[noreturn]] void reference_failed(const RenderResult& r, const std::string& what) {
+  if (r.outcome == RenderOutcome::compile_error) {
+    if (!r.diagnostics.empty()) {
+      const Diagnostic& d = r.diagnostics.front();
+      std::string text = fmt::format("{}: {} (the reference does not compile, {}; fix this file)",
+                                     d.severity.empty() ? "error" : d.severity, d.message, what);
+      if (!d.source_line.empty()) text += "\n    " + d.source_line;
+      throw InputError(text, d.file, d.line);
+    }
+    throw InputError(fmt::format("the reference does not compile, {}: {}", what, r.message));
+  }
+  if (r.outcome == RenderOutcome::input_error)  // the message is located already
+    throw InputError(fmt::format("{} (the reference, {})", r.message, what));
+  throw InternalError(fmt::format("the reference fails, {}: {}", what, r.message));
+}
+
+// True when every pixel holds the clear colour: the reference drew nothing in this view.
+bool draws_nothing(const Image& image, const glm::vec4& clear) {
+  if (image.channels != 4 || image.pixels.empty()) return false;
+  for (std::size_t i = 0; i < image.pixels.size(); i += 4)
+    if (image.pixels[i] != clear.r || image.pixels[i + 1] != clear.g || image.pixels[i + 2] != clear.b ||
+        image.pixels[i + 3] != clear.a)
+      return false;
+  return true;
+}
 
 struct Evaluation {
   Status status = Status::pass;
@@ -271,9 +323,12 @@ Status status_of(RenderOutcome o) {
 
 nlohmann::json diagnostics_json(const std::vector<Diagnostic>& ds) {
   nlohmann::json out = nlohmann::json::array();
+  // A student's bytes (ESC, form feed, invalid UTF-8) are made printable here, at the source, so
+  // the JSON and everything derived from it (table, exports, report) carry no raw control bytes.
   for (auto& d : ds)
-    out.push_back({{"file", d.file}, {"line", d.line}, {"severity", d.severity}, {"message", d.message},
-                   {"source_line", d.source_line}, {"text", d.format()}});
+    out.push_back({{"file", printable(d.file)}, {"line", d.line}, {"severity", printable(d.severity)},
+                   {"message", printable(d.message)}, {"source_line", printable(d.source_line)},
+                   {"text", printable(d.format())}});
   return out;
 }
 
@@ -315,7 +370,8 @@ public:
     if (have_folder && sub_end != real_sub.end())
       refusal = fmt::format("'{}' is a link to {}: submit the files themselves", submission_dir_.string(), real_lab.string());
     for (const CheckSpec& check : lab_.checks) {
-      nlohmann::json c = refusal.empty() ? grade_check(check) : refused(check, refusal);
+      std::string why = refusal.empty() ? link_loop(check) : refusal;
+      nlohmann::json c = why.empty() ? grade_check(check) : refused(check, why);
       score += c["points"].get<double>();
       if (!check.bonus) max_score += check.points;
       checks.push_back(std::move(c));
@@ -330,6 +386,20 @@ public:
   }
 
 private:
+  // A submission's exercise file that is a symbolic link loop cannot be read: a verdict on that
+  // file, said plainly (the include resolver would only find "no such file").
+  std::string link_loop(const CheckSpec& check) {
+    for (auto& e : lab_.exercises) {
+      if (check.exercise != "all" && check.exercise != e.name) continue;
+      std::error_code ec;
+      (void)fs::status(submission_dir_ / e.file, ec);
+      if (ec == std::errc::too_many_symbolic_link_levels)
+        return fmt::format("{} is a link loop (a symbolic link that leads back to itself): replace it with the file",
+                           (submission_dir_ / e.file).string());
+    }
+    return {};
+  }
+
   nlohmann::json refused(const CheckSpec& check, const std::string& message) {
     return {{"name", check.name}, {"exercise", check.exercise}, {"status", "fail"}, {"points", 0.0},
             {"max_points", check.points}, {"bonus", check.bonus},
@@ -423,19 +493,27 @@ private:
       const ViewInstance& view = views[vi];
       const RenderResult& ref = references[vi];
       const RenderResult& sub = submissions[vi];
-      if (ref.outcome == RenderOutcome::input_error)
-        throw InputError(fmt::format("the reference cannot render check {} view {}: {}", check.name, view.name,
-                                     ref.message),
-                         lab_.toml_file);
       if (ref.outcome != RenderOutcome::ok)
-        throw InternalError(fmt::format("the reference fails on {}/{} view {}: {}", lab_.name, check.name, view.name,
-                                        ref.message));
+        reference_failed(ref, fmt::format("lab {} check {} view {}", lab_.name, check.name, view.name));
+      // Such a view grades nothing: a template that draws nothing too would earn its points.
+      if (draws_nothing(ref.image, lab_.clear_color))
+        throw InputError(fmt::format("the reference draws nothing in view '{}' of check {} (every pixel is the "
+                                     "clear colour): aim the view at the mesh, or drop it from the check",
+                                     view.name, check.name),
+                         lab_.toml_file, view.line);
       nlohmann::json jv = {{"name", view.name}};
       Status vs;
       std::string reason;
       if (sub.outcome != RenderOutcome::ok) {
         vs = status_of(sub.outcome);
-        reason = sub.message;
+        reason = printable(sub.message);
+        // The worker answers an allocation that failed under its memory limit with what() of
+        // std::bad_alloc: the student's shader ran out of memory, a crash like a killed worker.
+        if (sub.outcome == RenderOutcome::internal_error && sub.message.find("bad_alloc") != std::string::npos) {
+          vs = Status::crash;
+          reason = fmt::format("the render ran out of memory (std::bad_alloc; the memory limit is {} MB)",
+                               options_.worker_memory_mb);
+        }
         if (diagnostics.empty()) diagnostics = sub.diagnostics;
         jv["metrics"] = nlohmann::json::object();
       } else {
@@ -498,7 +576,7 @@ private:
 
   ViewInstance view_instance(const std::string& name, const nlohmann::json& params) {
     const ViewSpec& v = lab_.views.at(name);
-    ViewInstance vi{name, {v.eye, v.target, v.up, v.fov_deg}, v.light.value_or(lab_.light_position), v.params};
+    ViewInstance vi{name, v.line, {v.eye, v.target, v.up, v.fov_deg}, v.light.value_or(lab_.light_position), v.params};
     for (auto& [k, x] : params.items()) vi.uniforms[k] = x;
     return vi;
   }
@@ -508,7 +586,7 @@ private:
     RenderJob job = make_job(program, step.defines, vi, "", step.variants, lab_.resolution);
     RenderResult r = reference_render(job);
     if (r.outcome != RenderOutcome::ok)
-      throw InternalError(fmt::format("showcase/sweep render '{}' of lab {} fails: {}", step.label, lab_.name, r.message));
+      reference_failed(r, fmt::format("lab {} showcase/sweep step '{}'", lab_.name, step.label));
     return r;
   }
 
@@ -592,7 +670,23 @@ nlohmann::json grade_submission(const GradeOptions& options) {
   if (!fs::is_directory(options.submission))
     throw InputError("the submission folder does not exist (pass --submission DIR, a folder holding one folder per lab)",
                      options.submission);
-  std::vector<std::string> names = options.labs.empty() ? list_labs(root / "labs") : options.labs;
+  if (!std::isfinite(options.render_timeout_s) || options.render_timeout_s <= 0)
+    throw InputError(fmt::format("the render time limit must be a finite number of seconds > 0, not {}",
+                                 options.render_timeout_s));
+  if (options.worker_memory_mb < worker_memory_floor_mb())
+    throw InputError(fmt::format("a memory limit of {} MB is below {} MB, the least the render worker needs on "
+                                 "this machine; give at least {}",
+                                 options.worker_memory_mb, worker_memory_floor_mb(), worker_memory_floor_mb()));
+  // A lab named twice is graded once (its points would count twice).
+  std::vector<std::string> names;
+  for (auto& n : options.labs.empty() ? list_labs(root / "labs") : options.labs)
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  for (auto& n : names) {
+    if (n.empty() || n == "." || n == ".." || n.find('/') != std::string::npos)
+      throw InputError(fmt::format("'{}' is not a lab name: name a folder of labs/ (known: {})", printable(n),
+                                   fmt::join(list_labs(root / "labs"), ", ")),
+                       root / "labs");
+  }
   for (auto& n : names)
     if (!fs::exists(root / "labs" / n / "lab.toml"))
       throw InputError(fmt::format("no lab named '{}' (known: {})", n, fmt::format("{}", fmt::join(list_labs(root / "labs"), ", "))),
@@ -608,6 +702,7 @@ nlohmann::json grade_submission(const GradeOptions& options) {
   // the reference's compiled programs and textures.
   RenderWorker submission_worker(wo);
   wo.timeout_s = std::max(60.0, options.render_timeout_s);  // the reference is trusted: a slow machine is no verdict
+  wo.memory_mb = std::max(WorkerOptions{}.memory_mb, options.worker_memory_mb);  // nor a student's memory limit
   RenderWorker reference_worker(wo);
   // Both start now and get ready while the labs load.
   submission_worker.prestart();
