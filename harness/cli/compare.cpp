@@ -10,6 +10,7 @@
 #include "shadelab/error.hpp"
 #include "shadelab/image.hpp"
 #include "shadelab/metrics.hpp"
+#include "options.hpp"
 #include "verbs.hpp"
 
 namespace shadelab::cli {
@@ -37,6 +38,7 @@ Image as_rgb(const Image& image) {
 double json_psnr(double psnr) { return std::isfinite(psnr) ? psnr : 999.0; }
 
 int run_compare(const CompareOptions& options) {
+  check_outputs({{"--heatmap", options.heatmap_path}}, {options.reference_path, options.test_path});
   const Image reference = as_rgb(read_image(options.reference_path));
   const Image test = as_rgb(read_image(options.test_path));
   if (reference.width != test.width || reference.height != test.height)

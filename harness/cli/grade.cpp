@@ -5,9 +5,13 @@
 
 #include "shadelab/error.hpp"
 #include "shadelab/grade.hpp"
+#include "shadelab/text.hpp"
+#include "options.hpp"
 #include "verbs.hpp"
 
 namespace shadelab::cli {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -17,12 +21,15 @@ struct GradeArgs {
   std::string json_file, csv_file, junit_file, gradescope_file, image_dir, root = ".", cache_dir;
   std::uint64_t seed = 1;
   double timeout_s = 10.0;
-  std::size_t memory_mb = 4096;
+  std::size_t memory_mb = WorkerOptions{}.memory_mb;
   bool showcases = false, sweeps = false;
 };
 
 void print_table(const nlohmann::json& result) {
   bool tty = ::isatty(1);
+  // Everything printed from the result goes through printable(): a student's bytes cannot
+  // erase or forge lines of the table (the JSON holds them escaped already; this is for any other).
+  auto text = [](const nlohmann::json& s) { return printable(s.get<std::string>()); };
   auto colour = [&](const std::string& s) {
     if (!tty) return s;
     fmt::terminal_color c = s == "pass" ? fmt::terminal_color::green
@@ -32,17 +39,17 @@ void print_table(const nlohmann::json& result) {
     return fmt::format(fmt::fg(c), "{}", s);
   };
   for (auto& lab : result["labs"]) {
-    fmt::print("\n{} — {}   {:.2f} / {:.2f}\n", lab["lab"].get<std::string>(), lab["title"].get<std::string>(),
+    fmt::print("\n{} — {}   {:.2f} / {:.2f}\n", text(lab["lab"]), text(lab["title"]),
                lab["score"].get<double>(), lab["max_score"].get<double>());
     fmt::print("  {:<28} {:<8} {:>11}  {}\n", "check", "status", "points", "message");
     for (auto& c : lab["checks"]) {
-      std::string st = c["status"];
+      std::string st = text(c["status"]);
       std::string pad(st.size() < 8 ? 8 - st.size() : 0, ' ');
-      fmt::print("  {:<28} {}{} {:>5.2f}/{:<5.2f}{} {}\n", c["name"].get<std::string>(), colour(st), pad,
+      fmt::print("  {:<28} {}{} {:>5.2f}/{:<5.2f}{} {}\n", text(c["name"]), colour(st), pad,
                  c["points"].get<double>(), c["max_points"].get<double>(), c["bonus"].get<bool>() ? "+" : " ",
-                 c["message"].get<std::string>());
+                 text(c["message"]));
       if (!c["diagnostics"].empty())
-        for (auto& d : c["diagnostics"]) fmt::print("      {}\n", d["text"].get<std::string>());
+        for (auto& d : c["diagnostics"]) fmt::print("      {}\n", text(d["text"]));
     }
   }
   double bonus = 0;
@@ -59,7 +66,7 @@ void print_table(const nlohmann::json& result) {
 void add_grade_verb(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<GradeArgs>();
   CLI::App* cmd = app.add_subcommand("grade", "grade a submission against the reference shaders");
-  cmd->add_option("--lab", args->labs, "lab to grade (repeatable; default: every lab)");
+  cmd->add_option("--lab", args->labs, "lab to grade (repeatable; default: every lab)")->check(lab_name_validator());
   cmd->add_option("--submission", args->submission, "folder holding one folder per lab (default: student)");
   cmd->add_option("--json", args->json_file, "write the verdicts as JSON (schema shadelab.grade/1) to FILE");
   cmd->add_option("--csv", args->csv_file, "also write one CSV row per check to FILE");
@@ -68,12 +75,21 @@ void add_grade_verb(CLI::App& app, int& exit_code) {
   cmd->add_option("--images", args->image_dir, "write submission/reference/heat-map PNGs under DIR");
   cmd->add_flag("--showcases", args->showcases, "also render each lab's technique progressions (needs --images)");
   cmd->add_flag("--sweeps", args->sweeps, "also run each lab's sweeps (data of the report's plots)");
-  cmd->add_option("--seed", args->seed, "seed of the random views (default 1)");
+  cmd->add_option("--seed", args->seed, "seed of the random views (default 1)")->check(unsigned_validator());
   cmd->add_option("--root", args->root, "repository root holding labs/ and reference/ (default .)");
   cmd->add_option("--cache", args->cache_dir, "cache folder (default ROOT/.shadelab-cache)");
-  cmd->add_option("--timeout", args->timeout_s, "wall-clock limit per render in seconds (default 10)");
-  cmd->add_option("--memory-mb", args->memory_mb, "memory limit of the render process (default 4096)");
+  cmd->add_option("--timeout", args->timeout_s, "wall-clock limit per render in seconds (default 10)")
+      ->check(seconds_validator());
+  cmd->add_option("--memory-mb", args->memory_mb,
+                  fmt::format("memory limit of the render process (default 4096, at least {} here)",
+                              worker_memory_floor_mb()))
+      ->check(memory_validator());
   cmd->callback([args, &exit_code] {
+    // Before any grading: a bad output path must not cost a whole run, nor overwrite an input.
+    fs::path root = args->root;
+    check_outputs({{"--json", args->json_file}, {"--csv", args->csv_file}, {"--junit", args->junit_file},
+                   {"--gradescope", args->gradescope_file}, {"--images", args->image_dir, true}},
+                  {args->submission, root / "labs", root / "reference"});
     GradeOptions o;
     o.labs = args->labs;
     o.submission = args->submission;

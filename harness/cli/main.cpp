@@ -8,6 +8,7 @@
 
 #include "shadelab/error.hpp"
 #include "shadelab/render.hpp"
+#include "shadelab/text.hpp"
 #include "verbs.hpp"
 
 int main(int argc, char** argv) {
@@ -41,10 +42,11 @@ int main(int argc, char** argv) {
     app.exit(e);
     return int(shadelab::ExitCode::bad_input);
   } catch (const shadelab::InputError& e) {
-    fmt::print(stderr, "error: {}\n", e.located());
+    fmt::print(stderr, "error: {}\n", shadelab::printable(e.located()));
     return int(shadelab::ExitCode::bad_input);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "internal error: {}\n(this is a shadelab bug or a broken installation; please report it)\n", e.what());
+    fmt::print(stderr, "internal error: {}\n(this is a shadelab bug or a broken installation; please report it)\n",
+               shadelab::printable(e.what()));
     return int(shadelab::ExitCode::internal);
   }
   return exit_code;

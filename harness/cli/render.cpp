@@ -4,6 +4,8 @@
 #include "shadelab/error.hpp"
 #include "shadelab/grade.hpp"
 #include "shadelab/image.hpp"
+#include "shadelab/text.hpp"
+#include "options.hpp"
 #include "verbs.hpp"
 
 namespace shadelab::cli {
@@ -52,7 +54,7 @@ struct RenderArgs {
 void add_render_verb(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "render one view of a lab to an image file");
-  cmd->add_option("lab", a->lab, "lab name")->required();
+  cmd->add_option("lab", a->lab, "lab name")->required()->check(lab_name_validator());
   cmd->add_option("-o,--output", a->output, "output image (.png sRGB 8-bit, .exr linear float)")->required();
   cmd->add_option("--submission", a->submission, "folder holding one folder per lab (default: student)");
   cmd->add_flag("--reference", a->reference, "render the reference instead of the submission");
@@ -62,12 +64,13 @@ void add_render_verb(CLI::App& app, int& exit_code) {
   cmd->add_option("--variant", a->variants, "use a [[variants]] implementation (repeatable)");
   cmd->add_option("--program", a->program, "program (draw group) to render (default: the first check's)");
   cmd->add_option("--exercise", a->exercise, "exercise taken from the submission (default all)");
-  cmd->add_option("--size", a->size, "width height")->expected(2);
+  cmd->add_option("--size", a->size, "width height, 1 to 4096 each")->expected(2)->check(size_validator());
   cmd->add_option("--root", a->root, "repository root (default .)");
   cmd->add_option("--cache", a->cache_dir, "cache folder (default ROOT/.shadelab-cache)");
-  cmd->add_option("--timeout", a->timeout_s, "wall-clock limit in seconds (default 10)");
+  cmd->add_option("--timeout", a->timeout_s, "wall-clock limit in seconds (default 10)")->check(seconds_validator());
   cmd->callback([a, &exit_code] {
     fs::path root = fs::absolute(a->root).lexically_normal();
+    check_outputs({{"-o", a->output}}, {a->reference ? fs::path() : fs::path(a->submission), root / "labs", root / "reference"});
     Lab lab = load_lab(root / "labs" / a->lab);
     const CheckSpec* first = lab.checks.empty() ? nullptr : &lab.checks.front();
     std::string view_name = !a->view.empty() ? a->view : first && !first->views.empty() ? first->views.front() : "";
@@ -106,9 +109,12 @@ void add_render_verb(CLI::App& app, int& exit_code) {
     RenderWorker worker(wo);
     RenderResult r = worker.render(job);
     if (r.outcome != RenderOutcome::ok) {
-      fmt::print(stderr, "{}: {}\n", to_string(r.outcome), r.message);
-      for (auto& d : r.diagnostics) fmt::print(stderr, "{}\n", d.format());
-      exit_code = r.outcome == RenderOutcome::input_error ? 2 : 1;
+      fmt::print(stderr, "{}: {}\n", to_string(r.outcome), printable(r.message));
+      for (auto& d : r.diagnostics) fmt::print(stderr, "{}\n", printable(d.format()));
+      // The reference is the instructor's input: its compile error is bad input too.
+      bool bad_input = r.outcome == RenderOutcome::input_error ||
+                       (a->reference && r.outcome == RenderOutcome::compile_error);
+      exit_code = bad_input ? 2 : 1;
       return;
     }
     fs::path out(a->output);

@@ -17,6 +17,8 @@
 #include "shadelab/error.hpp"
 #include "shadelab/grade.hpp"
 #include "shadelab/report.hpp"
+#include "shadelab/text.hpp"
+#include "options.hpp"
 #include "verbs.hpp"
 
 namespace shadelab::cli {
@@ -52,6 +54,14 @@ std::vector<fs::path> class_members(const fs::path& class_dir) {
 int run_report(const ReportArgs& args) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
+  // Before any grading: -o inside a class folder would add a "student" to it, inside a
+  // submission or labs/ it would change what is graded.
+  std::vector<fs::path> inputs = {fs::path(args.root) / "labs", fs::path(args.root) / "reference"};
+  inputs.insert(inputs.end(), args.submissions.begin(), args.submissions.end());
+  inputs.insert(inputs.end(), args.class_dirs.begin(), args.class_dirs.end());
+  inputs.insert(inputs.end(), args.grade_jsons.begin(), args.grade_jsons.end());
+  if (args.submissions.empty() && args.class_dirs.empty() && args.grade_jsons.empty()) inputs.push_back("student");
+  check_outputs({{"-o", args.out_dir, true}}, inputs);
   std::vector<fs::path> submission_dirs(args.submissions.begin(), args.submissions.end());
   for (const auto& class_dir : args.class_dirs)
     for (auto& member : class_members(class_dir)) submission_dirs.push_back(member);
@@ -117,7 +127,7 @@ int run_report(const ReportArgs& args) {
   for (auto& t : threads) t.join();
   for (auto& g : graded)
     if (g) results.push_back(std::move(*g));
-  for (auto& e : errors) fmt::print(stderr, "report: could not grade {}\n", e);
+  for (auto& e : errors) fmt::print(stderr, "report: could not grade {}\n", printable(e));
   if (results.empty()) throw InputError("no submission could be graded (see the messages above)");
 
   report::ReportOptions options;
@@ -140,12 +150,13 @@ void add_report_verb(CLI::App& app, int& exit_code) {
   cmd->add_option("--class", args->class_dirs, "folder with one submission folder per student (repeatable)");
   cmd->add_option("--grade-json", args->grade_jsons,
                   "a saved grade result (shadelab grade --json --images) to report without grading (repeatable)");
-  cmd->add_option("--lab", args->labs, "lab to report (repeatable; default: every lab)");
+  cmd->add_option("--lab", args->labs, "lab to report (repeatable; default: every lab)")->check(lab_name_validator());
   cmd->add_option("-o,--out", args->out_dir, "output folder: index.html, submissions/, data/ (default report/out)");
-  cmd->add_option("--seed", args->seed, "seed of the random views (default 1)");
+  cmd->add_option("--seed", args->seed, "seed of the random views (default 1)")->check(unsigned_validator());
   cmd->add_option("--root", args->root, "repository root holding labs/ and reference/ (default .)");
   cmd->add_option("--cache", args->cache_dir, "render cache folder (default ROOT/.shadelab-cache)");
-  cmd->add_option("--timeout", args->timeout_s, "wall-clock limit per render in seconds (default 10)");
+  cmd->add_option("--timeout", args->timeout_s, "wall-clock limit per render in seconds (default 10)")
+      ->check(seconds_validator());
   cmd->add_option("--jobs", args->jobs, "submissions graded at the same time (default 2)");
   cmd->add_flag("--no-plots", args->no_plots, "leave the VTK plots out (no Xvfb, no shadelab-plot)");
   cmd->callback([args, &exit_code] { exit_code = run_report(*args); });

@@ -9,3 +9,15 @@ foreach(case ${CLI_CASES})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 120)
 endforeach()
+
+# Truthful exit codes and unforgeable output: instructor input errors located (exit 2), output
+# paths and option values checked before grading, link loops as verdicts, control bytes escaped.
+set(INPUT_CASES reference_syntax_error glue_syntax_error output_paths output_is_input option_values memory_floor
+    reference_draws_nothing link_loop control_bytes)
+foreach(case ${INPUT_CASES})
+  add_test(NAME cli.input.${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/input_cases.sh $<TARGET_FILE:shadelab>
+                   ${PROJECT_SOURCE_DIR}/tests/fixtures ${CMAKE_CURRENT_BINARY_DIR}/work/input/${case} ${case}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.input.${case} PROPERTIES LABELS cli TIMEOUT 120)
+endforeach()
