@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "shadelab/error.hpp"
+#include "shadelab/lifecycle.hpp"
 #include "shadelab/render.hpp"
 #include "verbs.hpp"
 
@@ -20,6 +21,8 @@ int main(int argc, char** argv) {
       return 3;
     }
   }
+  // Ctrl-C or SIGTERM of any verb kills its render workers and removes its temp files.
+  shadelab::install_termination_handlers();
   CLI::App app{"shadelab — grade and explain the shaders of the lab \"Textures et Shaders avancés\""};
   app.require_subcommand(1);
   app.set_version_flag("--version", "shadelab 0.1");

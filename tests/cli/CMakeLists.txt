@@ -9,3 +9,14 @@ foreach(case ${CLI_CASES})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 120)
 endforeach()
+
+# Lifecycle: no render worker outlives its grader (kill -9, SIGTERM), a dead reference worker is
+# retried.
+set(LIFECYCLE_CASES kill9_leaves_no_worker sigterm_cleans_up reference_worker_restarted)
+foreach(case ${LIFECYCLE_CASES})
+  add_test(NAME cli.lifecycle.${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lifecycle_cases.sh $<TARGET_FILE:shadelab>
+                   ${PROJECT_SOURCE_DIR}/tests/fixtures ${CMAKE_CURRENT_BINARY_DIR}/work/lifecycle.${case} ${case}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.lifecycle.${case} PROPERTIES LABELS cli TIMEOUT 120)
+endforeach()

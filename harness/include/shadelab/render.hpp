@@ -72,6 +72,7 @@ struct WorkerOptions {
   std::filesystem::path root, cache_dir, display_base;
   double timeout_s = 10.0;
   std::size_t memory_mb = 4096;
+  std::string role;                   // "reference" or "submission": messages, SHADELAB_WORKER_ROLE
 };
 
 // Renders in a child process that is started once and reused; a render that exceeds the time

@@ -355,6 +355,15 @@ private:
       return r;
     }
     r = timed(ref_worker_, job);
+    // The reference is trusted: a worker that died under it (OOM killer, a stray kill, a driver
+    // fault) says nothing about the shaders. Retry on a fresh worker; only a second death is an error.
+    if (r.outcome == RenderOutcome::crash) {
+      {
+        std::lock_guard lock(stats_mutex_);
+        stats_["reference_retries"] = stats_.value("reference_retries", 0) + 1;
+      }
+      r = timed(ref_worker_, job);
+    }
     if (r.outcome == RenderOutcome::ok) cache_.store(key, r.image);
     return r;
   }
@@ -604,10 +613,12 @@ nlohmann::json grade_submission(const GradeOptions& options) {
   wo.display_base = fs::current_path();
   wo.timeout_s = options.render_timeout_s;
   wo.memory_mb = options.worker_memory_mb;
+  wo.role = "submission";
   // Two workers: the trusted reference and the submission, so a student's timeout never costs
   // the reference's compiled programs and textures.
   RenderWorker submission_worker(wo);
   wo.timeout_s = std::max(60.0, options.render_timeout_s);  // the reference is trusted: a slow machine is no verdict
+  wo.role = "reference";
   RenderWorker reference_worker(wo);
   // Both start now and get ready while the labs load.
   submission_worker.prestart();

@@ -2,6 +2,7 @@
 // started once per RenderWorker and reused, so a process start (~70 ms with LLVM loaded) is paid
 // once per submission, not per render. A render past the time limit is killed (an endless loop
 // in a fragment shader hangs glFinish for ever) and a dead child is a `crash` verdict.
+// A worker never outlives its grader: it watches its job pipe and exits when the grader is gone.
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -12,10 +13,15 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
+#include <thread>
 
 #include "shadelab/error.hpp"
+#include "shadelab/lifecycle.hpp"
 #include "shadelab/render.hpp"
+
+extern char** environ;
 
 namespace shadelab {
 namespace fs = std::filesystem;
@@ -106,10 +112,42 @@ bool send_message(int fd, const std::string& text) {
   return write_all(fd, &len, sizeof len) && write_all(fd, text.data(), text.size());
 }
 
+// The grader's death must end this process even mid-render (an endless loop never returns from
+// glFinish), however the grader dies (kill -9 included). Not PR_SET_PDEATHSIG: it fires when the
+// forking *thread* ends, and the reference worker is restarted from a std::async thread that
+// ends with its check. The job pipe is the lifeline instead: only the grader holds its write end
+// (O_CLOEXEC), so once the grader is gone poll reports POLLHUP — at once if it died before this
+// thread started, which closes the race between fork and watch.
+void exit_when_parent_is_gone(int in_fd) {
+  std::thread([in_fd] {
+    pollfd pfd{in_fd, 0, 0};  // no events asked: POLLHUP and POLLERR are always reported
+    for (;;) {
+      int r = ::poll(&pfd, 1, -1);
+      if (r < 0 && errno == EINTR) continue;
+      if (r < 0) return;  // cannot watch: the read loop still ends at EOF between renders
+      if (pfd.revents & (POLLHUP | POLLERR | POLLNVAL)) ::_exit(0);
+    }
+  }).detach();
+}
+
+// Test hook (tests/cli/lifecycle_cases.sh): with SHADELAB_TEST_KILL_REFERENCE_WORKER_ONCE=FILE,
+// the reference worker dies in the middle of a render while FILE does not exist yet, and creates
+// it, so it dies exactly once and the grader's retry on a fresh worker is exercised for real.
+void test_hook_kill_reference_once() {
+  const char* marker = std::getenv("SHADELAB_TEST_KILL_REFERENCE_WORKER_ONCE");
+  const char* role = std::getenv("SHADELAB_WORKER_ROLE");
+  if (!marker || !*marker || !role || std::strcmp(role, "reference") != 0) return;
+  int fd = ::open(marker, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) return;
+  ::close(fd);
+  ::raise(SIGKILL);
+}
+
 }  // namespace
 
 int run_render_worker(int in_fd, int out_fd, const fs::path& root, const fs::path& cache_dir,
                       const fs::path& display_base) {
+  exit_when_parent_is_gone(in_fd);
   // Create the GL context (and load LLVM) before saying ready, so that start-up time never
   // counts against a render's time limit.
   std::unique_ptr<Renderer> renderer;
@@ -126,6 +164,7 @@ int run_render_worker(int in_fd, int out_fd, const fs::path& root, const fs::pat
     if (read_all(in_fd, &len, sizeof len, {}, false) != 1) return 0;  // parent closed: done
     std::string text(len, '\0');
     if (read_all(in_fd, text.data(), len, {}, false) != 1) return 0;
+    test_hook_kill_reference_once();
     RenderResult result;
     try {
       result = renderer->render(RenderJob::from_json(nlohmann::json::parse(text)));
@@ -166,6 +205,14 @@ void RenderWorker::start() {
   std::string root = options_.root.string(), cache = options_.cache_dir.string(),
               base = options_.display_base.string(), exe_s = exe.string();
   rlim_t mem = rlim_t(options_.memory_mb) << 20;
+  // The role goes in the environment, so `ps e` and the test hook can tell the workers apart.
+  std::vector<std::string> env;
+  for (char** e = environ; e && *e; ++e)
+    if (std::strncmp(*e, "SHADELAB_WORKER_ROLE=", 21) != 0) env.push_back(*e);
+  if (!options_.role.empty()) env.push_back("SHADELAB_WORKER_ROLE=" + options_.role);
+  std::vector<char*> envp;
+  for (auto& e : env) envp.push_back(e.data());
+  envp.push_back(nullptr);
   // Exec afresh rather than run the worker in the forked copy: OpenImageIO's dependencies start
   // four threads when loaded, and a lock one of them holds at fork would stay held in the child.
   // The exec costs ~0.45 s of dynamic linking, which prestart() overlaps with the parent's work.
@@ -182,11 +229,12 @@ void RenderWorker::start() {
     ::setrlimit(RLIMIT_AS, &lim);
     ::setpgid(0, 0);
     const char* argv[] = {exe_s.c_str(), "__worker", root.c_str(), cache.c_str(), base.c_str(), nullptr};
-    ::execv(exe_s.c_str(), const_cast<char* const*>(argv));
+    ::execve(exe_s.c_str(), const_cast<char* const*>(argv), envp.data());
     ::_exit(127);
   }
   ::close(down[0]);
   ::close(up[1]);
+  track_child(pid);  // killed by the grader's SIGINT/SIGTERM handler
   pid_ = pid;
   to_child_ = down[1];
   from_child_ = up[0];
@@ -213,7 +261,8 @@ void RenderWorker::await_ready() {
   start_ms_ += std::chrono::duration<double, std::milli>(Clock::now() - start_time_).count();
   if (text != "ready") {
     stop();
-    throw InternalError(fmt::format("the render worker did not start: {}", text.empty() ? "no answer within 120 s" : text));
+    throw InternalError(fmt::format("the {}render worker did not start: {}", options_.role.empty() ? "" : options_.role + " ",
+                                    text.empty() ? "no answer within 120 s" : text));
   }
 }
 
@@ -223,6 +272,7 @@ void RenderWorker::stop() {
   ::close(from_child_);
   ::kill(pid_, SIGKILL);
   ::waitpid(pid_, nullptr, 0);
+  untrack_child(pid_);
   pid_ = to_child_ = from_child_ = -1;
 }
 
@@ -269,6 +319,7 @@ RenderResult RenderWorker::render(const RenderJob& job) {
       else if (WIFEXITED(status))
         message += fmt::format(" (exit code {})", WEXITSTATUS(status));
       ::close(from_child_);
+      untrack_child(pid_);
       pid_ = to_child_ = from_child_ = -1;
     } else {
       stop();

@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "shadelab/lifecycle.hpp"
+
 extern char** environ;
 
 namespace shadelab::report {
@@ -66,6 +68,7 @@ pid_t spawn(std::vector<std::string> argv, std::vector<std::string> env, int log
     execve(argv_c[0], argv_c.data(), env_c.data());
     _exit(127);
   }
+  track_child(pid);  // a SIGINT/SIGTERM of the report kills it at once
   return pid;
 }
 
@@ -86,13 +89,20 @@ ChildExit wait_for(pid_t pid, double timeout_s) {
   int status = 0;
   while (true) {
     pid_t done = waitpid(pid, &status, WNOHANG);
-    if (done == pid) return decode(status);
-    if (done < 0 && errno != EINTR) return ChildExit{false, false, -1};
+    if (done == pid) {
+      untrack_child(pid);
+      return decode(status);
+    }
+    if (done < 0 && errno != EINTR) {
+      untrack_child(pid);
+      return ChildExit{false, false, -1};
+    }
     if (Clock::now() > deadline) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   kill(pid, SIGKILL);
   waitpid(pid, &status, 0);
+  untrack_child(pid);
   ChildExit exit;
   exit.timed_out = true;
   return exit;
