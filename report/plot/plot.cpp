@@ -38,6 +38,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <unistd.h>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -297,9 +298,10 @@ void render_spec(vtkContextView* view, PlotSpec spec, const fs::path& out) {
   grab->ReadFrontBufferOff();
   grab->Update();
 
-  // Written under a temporary name and renamed, so a crash never leaves a truncated PNG.
+  // Written under a temporary name and renamed, so a crash never leaves a truncated PNG; the
+  // pid in it lets the report sweep what a killed plotter left ("<name>.tmp<pid>.png").
   fs::path partial = out;
-  partial += ".partial.png";
+  partial += ".tmp" + std::to_string(::getpid()) + ".png";
   vtkNew<vtkPNGWriter> writer;
   writer->SetFileName(partial.string().c_str());
   writer->SetInputConnection(grab->GetOutputPort());

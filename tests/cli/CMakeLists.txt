@@ -11,8 +11,9 @@ foreach(case ${CLI_CASES})
 endforeach()
 
 # Lifecycle: no render worker outlives its grader (kill -9, SIGTERM), a dead reference worker is
-# retried.
-set(LIFECYCLE_CASES kill9_leaves_no_worker sigterm_cleans_up reference_worker_restarted)
+# retried, and a later run sweeps the temp files and partial folders a killed run left.
+set(LIFECYCLE_CASES kill9_leaves_no_worker sigterm_cleans_up reference_worker_restarted stale_temps_swept
+    report_partials_swept)
 foreach(case ${LIFECYCLE_CASES})
   add_test(NAME cli.lifecycle.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lifecycle_cases.sh $<TARGET_FILE:shadelab>

@@ -8,10 +8,13 @@
 #include <cstring>
 #include <fmt/format.h>
 #include <fstream>
+#include <mutex>
+#include <set>
 #include <unistd.h>
 
 #include "assets/textures_internal.hpp"
 #include "shadelab/error.hpp"
+#include "shadelab/lifecycle.hpp"
 
 namespace shadelab {
 
@@ -58,31 +61,23 @@ bool read_cached_layer(const std::filesystem::path& file, const std::string& req
 // Temp file + rename: a reader (another grading process) never sees a half-written file.
 void write_cached_layer(const std::filesystem::path& file, const std::string& request_text, const CacheHeader& header,
                         const float* texels) {
-  static std::atomic<unsigned> counter{0};
-  std::filesystem::path temp = file;
-  temp += fmt::format(".tmp.{}.{}", ::getpid(), counter++);
+  TempFile temp(file);  // removed on failure; a worker killed mid-write leaves it to the next sweep
   std::size_t values = std::size_t(header.width) * header.height * header.channels;
   {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    std::ofstream out(temp.path(), std::ios::binary | std::ios::trunc);
     out.write(cache_magic, sizeof(cache_magic));
     out.write(reinterpret_cast<const char*>(&header), sizeof(header));
     out.write(request_text.data(), std::streamsize(request_text.size()));
     out.write(reinterpret_cast<const char*>(texels), std::streamsize(values * sizeof(float)));
     out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temp, ignored);
+    if (!out)
       throw InputError(fmt::format("cannot write the texture cache file; check that the cache folder is writable "
                                    "or choose another one"),
-                       temp);
-    }
+                       temp.path());
   }
   std::error_code ec;
-  std::filesystem::rename(temp, file, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    throw InputError("cannot move the texture cache file into place: " + ec.message(), file);
-  }
+  temp.commit(ec);
+  if (ec) throw InputError("cannot move the texture cache file into place: " + ec.message(), file);
 }
 
 }  // namespace
@@ -98,6 +93,13 @@ TextureData cached_texture(const TextureRequest& request, const std::filesystem:
   std::error_code ec;
   std::filesystem::create_directories(cache_dir, ec);
   if (ec) throw InputError("cannot create the texture cache folder: " + ec.message(), cache_dir);
+  {
+    // Once per folder and process: workers killed at their time limit while writing a layer.
+    static std::mutex mutex;
+    static std::set<std::filesystem::path> swept;
+    std::lock_guard lock(mutex);
+    if (swept.insert(cache_dir).second) remove_stale_leftovers(cache_dir, ".tmp");
+  }
 
   TextureData data = empty_texture(impl, request.size);
   std::size_t layer_values = std::size_t(request.size) * request.size * data.channels;

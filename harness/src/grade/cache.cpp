@@ -7,7 +7,11 @@
 #include <cstdint>
 #include <fstream>
 #include <sstream>
+#include <mutex>
+#include <set>
 #include <thread>
+
+#include "shadelab/lifecycle.hpp"
 
 namespace shadelab {
 namespace fs = std::filesystem;
@@ -61,10 +65,17 @@ bool RenderCache::load(const std::string& key, Image& image) const {
 void RenderCache::store(const std::string& key, const Image& image) const {
   std::error_code ec;
   fs::create_directories(dir_, ec);
-  // pid and thread: two submissions graded side by side may store the same reference render.
-  fs::path tmp = dir_ / fmt::format("{}.tmp{}.{}", key, ::getpid(), std::hash<std::thread::id>{}(std::this_thread::get_id()));
   {
-    std::ofstream out(tmp, std::ios::binary);
+    // Once per folder and process: the temp files of runs killed while storing.
+    static std::mutex mutex;
+    static std::set<fs::path> swept;
+    std::lock_guard lock(mutex);
+    if (swept.insert(dir_).second) remove_stale_leftovers(dir_, ".tmp");
+  }
+  // pid and counter: two submissions graded side by side may store the same reference render.
+  TempFile tmp(dir_ / (key + ".bin"));
+  {
+    std::ofstream out(tmp.path(), std::ios::binary);
     if (!out) return;
     std::int32_t w = image.width, h = image.height, c = image.channels;
     out.write(reinterpret_cast<const char*>(&kMagic), 4);
@@ -72,12 +83,10 @@ void RenderCache::store(const std::string& key, const Image& image) const {
     out.write(reinterpret_cast<const char*>(&h), 4);
     out.write(reinterpret_cast<const char*>(&c), 4);
     out.write(reinterpret_cast<const char*>(image.pixels.data()), std::streamsize(image.pixels.size() * sizeof(float)));
-    if (!out) {
-      fs::remove(tmp, ec);
-      return;
-    }
+    out.close();
+    if (!out) return;
   }
-  fs::rename(tmp, dir_ / (key + ".bin"), ec);
+  tmp.commit(ec);
 }
 
 }  // namespace shadelab

@@ -20,6 +20,7 @@
 #include "shadelab/assets.hpp"
 #include "shadelab/error.hpp"
 #include "shadelab/lab.hpp"
+#include "shadelab/lifecycle.hpp"
 #include "shadelab/metrics.hpp"
 #include "shadelab/render.hpp"
 #include "grade/cache.hpp"
@@ -49,15 +50,18 @@ std::string content_fingerprint(const std::vector<fs::path>& folders) { return R
 
 void write_text_atomically(const fs::path& path, const std::string& text) {
   if (path.has_parent_path()) fs::create_directories(path.parent_path());
-  fs::path tmp = path;
-  tmp += fmt::format(".tmp{}.{}", ::getpid(), std::hash<std::thread::id>{}(std::this_thread::get_id()));
+  remove_stale_temps(path);  // what a killed earlier run left beside this output
+  TempFile tmp(path);        // removed on failure, and by the SIGINT/SIGTERM handler
   {
-    std::ofstream out(tmp, std::ios::binary);
+    std::ofstream out(tmp.path(), std::ios::binary);
     if (!out) throw InputError("cannot write here (check the folder exists and is writable)", path);
     out << text;
+    out.close();
     if (!out) throw InputError("write failed (disk full?)", path);
   }
-  fs::rename(tmp, path);
+  std::error_code error;
+  tmp.commit(error);
+  if (error) throw InputError(fmt::format("cannot move the finished file into place: {}", error.message()), path);
 }
 
 void write_json_atomically(const fs::path& path, const nlohmann::json& value) {

@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "shadelab/error.hpp"
+#include "shadelab/lifecycle.hpp"
 
 namespace shadelab {
 namespace {
@@ -31,15 +32,6 @@ float to_unit_8bit(float v) {
   // NaN would become an arbitrary byte; 0 is what a display shows for garbage.
   if (std::isnan(v)) return 0.0f;
   return std::clamp(v, 0.0f, 1.0f);
-}
-
-// Unique within the process and across processes sharing a folder (pid), so parallel graders
-// writing the same output never trample each other's temp file.
-std::filesystem::path temp_path_beside(const std::filesystem::path& path) {
-  static std::atomic<unsigned> counter{0};
-  std::filesystem::path tmp = path;
-  tmp.replace_filename(fmt::format(".{}.tmp-{}-{}", path.filename().string(), ::getpid(), counter++));
-  return tmp;
 }
 
 }  // namespace
@@ -106,9 +98,12 @@ void write_image(const std::filesystem::path& path, const Image& image) {
   OIIO::ImageSpec spec(image.width, image.height, image.channels,
                        as_float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:UnassociatedAlpha", 1);  // our RGBA is straight alpha, do not un-premultiply
-  const std::filesystem::path tmp = temp_path_beside(path);
+  // Unique across processes and threads sharing a folder (pid + counter); removed on failure and
+  // by the SIGINT/SIGTERM handler; a killed earlier run's leftover beside it is swept first.
+  remove_stale_temps(path);
+  TempFile tmp(path);
 
-  bool ok = output->open(tmp.string(), spec);
+  bool ok = output->open(tmp.path().string(), spec);
   if (ok) {
     if (as_float) {
       ok = output->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
@@ -120,17 +115,9 @@ void write_image(const std::filesystem::path& path, const Image& image) {
     }
     ok = output->close() && ok;
   }
-  if (!ok) {
-    std::string why = output->geterror();
-    std::filesystem::remove(tmp, ec);
-    throw InputError(fmt::format("cannot write image: {} (is the folder writable?)", why), path);
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw InputError(fmt::format("cannot move the finished image into place: {}", ec.message()), path);
-  }
+  if (!ok) throw InputError(fmt::format("cannot write image: {} (is the folder writable?)", output->geterror()), path);
+  tmp.commit(ec);
+  if (ec) throw InputError(fmt::format("cannot move the finished image into place: {}", ec.message()), path);
 }
 
 Image encode_srgb8(const Image& linear) {

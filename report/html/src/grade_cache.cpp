@@ -8,6 +8,7 @@
 
 #include "html_text.hpp"
 #include "shadelab/error.hpp"
+#include "shadelab/lifecycle.hpp"
 #include "shadelab/report.hpp"
 
 namespace shadelab::report {
@@ -68,8 +69,11 @@ SubmissionResult grade_with_cache(const GradeCacheOptions& options, bool* reused
   // Graded into a fresh sibling folder, then swapped in: an interrupted run leaves the old
   // result (or nothing), never a grade.json next to half of its images.
   // pid and thread: `report --jobs` grades several submissions in one process.
+  // The pid in the name tells a killed run's leftover (swept here, by any later run) from a
+  // folder another live `report` is still filling.
   const fs::path partial = options.data_dir / (slug(name) + fmt::format(".partial{}.{}", getpid(),
                                                                         std::hash<std::thread::id>{}(std::this_thread::get_id())));
+  remove_stale_leftovers(options.data_dir, ".partial");
   fs::remove_all(partial, error);
   fs::create_directories(partial);
   GradeOptions grade = base;

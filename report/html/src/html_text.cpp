@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "shadelab/error.hpp"
+#include "shadelab/grade.hpp"
 
 namespace shadelab::report {
 
@@ -78,16 +79,10 @@ bool read_file(const std::filesystem::path& path, std::string& bytes) {
   return true;
 }
 
+// The grader's writer: a pid-named temp file that a failure or a SIGTERM removes and that a
+// later run sweeps when the writer was killed outright.
 void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
-  std::filesystem::path temp = path;
-  temp += fmt::format(".tmp{}", getpid());
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError("cannot write here; check that the output folder is writable", temp);
-    out << text;
-    if (!out.flush()) throw InputError("write failed (disk full?)", temp);
-  }
-  std::filesystem::rename(temp, path);
+  shadelab::write_text_atomically(path, text);
 }
 
 bool png_size(const std::string& bytes, int& width, int& height) {

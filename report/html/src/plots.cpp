@@ -10,6 +10,7 @@
 
 #include "html_text.hpp"
 #include "process.hpp"
+#include "shadelab/lifecycle.hpp"
 
 namespace shadelab::report {
 namespace fs = std::filesystem;
@@ -41,6 +42,7 @@ void PlotSet::draw(const fs::path& plot_executable, double timeout_s, std::ostre
                    std::vector<std::string>& notes) {
   std::vector<std::pair<fs::path, fs::path>> missing;  // spec file, png
   fs::create_directories(plot_dir_);
+  remove_stale_leftovers(plot_dir_, ".tmp");  // PNGs of a plotter killed mid-write (its own folder)
   for (const auto& [png, spec] : specs_) {
     if (fs::exists(png)) continue;
     fs::path spec_file = png;
