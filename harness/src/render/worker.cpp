@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <system_error>
 #include <thread>
 
 #include "shadelab/error.hpp"
@@ -119,7 +120,7 @@ bool send_message(int fd, const std::string& text) {
 // (O_CLOEXEC), so once the grader is gone poll reports POLLHUP — at once if it died before this
 // thread started, which closes the race between fork and watch.
 void exit_when_parent_is_gone(int in_fd) {
-  std::thread([in_fd] {
+  auto watch = [in_fd] {
     pollfd pfd{in_fd, 0, 0};  // no events asked: POLLHUP and POLLERR are always reported
     for (;;) {
       int r = ::poll(&pfd, 1, -1);
@@ -127,7 +128,12 @@ void exit_when_parent_is_gone(int in_fd) {
       if (r < 0) return;  // cannot watch: the read loop still ends at EOF between renders
       if (pfd.revents & (POLLHUP | POLLERR | POLLNVAL)) ::_exit(0);
     }
-  }).detach();
+  };
+  try {
+    std::thread(watch).detach();
+  } catch (const std::system_error&) {
+    // No thread under a tiny --memory-mb: the worker still ends at EOF between renders.
+  }
 }
 
 // Test hook (tests/cli/lifecycle_cases.sh): with SHADELAB_TEST_KILL_REFERENCE_WORKER_ONCE=FILE,
