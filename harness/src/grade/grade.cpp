@@ -20,6 +20,7 @@
 #include "shadelab/assets.hpp"
 #include "shadelab/error.hpp"
 #include "shadelab/lab.hpp"
+#include "shadelab/lifecycle.hpp"
 #include "shadelab/metrics.hpp"
 #include "shadelab/render.hpp"
 #include "shadelab/text.hpp"
@@ -52,21 +53,18 @@ void write_text_atomically(const fs::path& path, const std::string& text) {
   std::error_code ec;
   if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
   if (ec) throw InputError(fmt::format("cannot create the folder {}: {}", path.parent_path().string(), ec.message()), path);
-  fs::path tmp = path;
-  tmp += fmt::format(".tmp{}.{}", ::getpid(), std::hash<std::thread::id>{}(std::this_thread::get_id()));
-  // Whatever fails, the temp file goes: a failed write leaves nothing behind.
-  auto give_up = [&](const std::string& why) {
-    fs::remove(tmp, ec);
-    throw InputError(why, path);
-  };
+  remove_stale_temps(path);  // what a killed earlier run left beside this output
+  TempFile tmp(path);        // removed on failure, and by the SIGINT/SIGTERM handler
   {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) give_up("cannot write here (check the folder exists and is writable)");
+    std::ofstream out(tmp.path(), std::ios::binary);
+    if (!out) throw InputError("cannot write here (check the folder exists and is writable)", path);
     out << text;
-    if (!out.flush()) give_up("write failed (disk full?)");
+    out.close();
+    if (!out) throw InputError("write failed (disk full?)", path);
   }
-  fs::rename(tmp, path, ec);
-  if (ec) give_up(fmt::format("cannot replace this file: {}", ec.message()));
+  std::error_code error;
+  tmp.commit(error);
+  if (error) throw InputError(fmt::format("cannot move the finished file into place: {}", error.message()), path);
 }
 
 std::size_t worker_memory_floor_mb() {
@@ -421,6 +419,15 @@ private:
       return r;
     }
     r = timed(ref_worker_, job);
+    // The reference is trusted: a worker that died under it (OOM killer, a stray kill, a driver
+    // fault) says nothing about the shaders. Retry on a fresh worker; only a second death is an error.
+    if (r.outcome == RenderOutcome::crash) {
+      {
+        std::lock_guard lock(stats_mutex_);
+        stats_["reference_retries"] = stats_.value("reference_retries", 0) + 1;
+      }
+      r = timed(ref_worker_, job);
+    }
     if (r.outcome == RenderOutcome::ok) cache_.store(key, r.image);
     return r;
   }
@@ -694,11 +701,13 @@ nlohmann::json grade_submission(const GradeOptions& options) {
   wo.display_base = fs::current_path();
   wo.timeout_s = options.render_timeout_s;
   wo.memory_mb = options.worker_memory_mb;
+  wo.role = "submission";
   // Two workers: the trusted reference and the submission, so a student's timeout never costs
   // the reference's compiled programs and textures.
   RenderWorker submission_worker(wo);
   wo.timeout_s = std::max(60.0, options.render_timeout_s);  // the reference is trusted: a slow machine is no verdict
   wo.memory_mb = std::max(WorkerOptions{}.memory_mb, options.worker_memory_mb);  // nor a student's memory limit
+  wo.role = "reference";
   RenderWorker reference_worker(wo);
   // Both start now and get ready while the labs load.
   submission_worker.prestart();
