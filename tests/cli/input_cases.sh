@@ -32,7 +32,7 @@ case $case in
     sed -i 's/frag_color = vec4(gain \* surface_colour(v_uv), 1.0);/frag_color = vec4(gain * surface_colour(v_uv), 1.0)/' \
         "$work/root/labs/tiny/quad.frag"
     groot=$work/root grade --submission "$root/student"
-    expect_rc 2; expect_text "labs/tiny/quad.frag:10" ;;
+    expect_rc 2; expect_text "labs/tiny/quad.frag:8" ;;
   output_paths)
     # Checked before grading: nothing is written when one output is bad, no temp file is left.
     mkdir -p "$work/out/existing_dir"; : >"$work/out/a_file"

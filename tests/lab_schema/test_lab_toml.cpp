@@ -150,7 +150,7 @@ int main() {
   expect_error(base, "nan_uniform", "height_scale = 0.05", "height_scale = nan", {"finite"}, 0);
 
   // Values that cannot grade: negative points, a field of view outside (0, 180), no view direction.
-  expect_error(base, "negative_points", "points = 3.0", "points = -1.0", {"'points'", ">= 0"}, 48);
+  expect_error(base, "negative_points", "points = 3.0", "points = -1.0", {"'points'", ">= 0"}, 49);
   expect_error(base, "fov_zero", "eye = [0.0, 0.0, 2.0]", "eye = [0.0, 0.0, 2.0]\nfov = 0.0", {"'fov'", "(0, 180)"}, 23);
   expect_error(base, "fov_180", "eye = [0.0, 0.0, 2.0]", "eye = [0.0, 0.0, 2.0]\nfov = 180.0", {"'fov'", "(0, 180)"}, 23);
   expect_error(base, "eye_is_target", "eye = [0.0, 0.0, 2.0]", "eye = [0.0, 0.0, 0.0]", {"'eye'", "equals the target"}, 22);

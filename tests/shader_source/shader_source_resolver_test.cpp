@@ -174,7 +174,7 @@ void missing_file_names_the_including_file_and_line() {
   EXPECT(message.find("labs/parallax/nope.glsl") != std::string::npos);
   // From an exercise file the error points at the student's file and line.
   tree.scratch.write("student/parallax/normal_map.glsl", "vec3 f();\n#include \"helper.glsl\"\n");
-  EXPECT_INPUT_ERROR(assemble_exercise(tree.student_unit()), "student/parallax/helper.glsl",
+  EXPECT_INPUT_ERROR(assemble_exercise(tree.student_unit()), "#include \"helper.glsl\": no such file",
                      "student/parallax/normal_map.glsl", 2);
 }
 
@@ -210,8 +210,18 @@ void escapes_are_refused() {
   fs::create_directory_symlink(tree.reference, tree.student / "linked_folder");
   for (const std::string name : {"linked.glsl", "secret_link.glsl", "linked_folder/normal_map.glsl"}) {
     tree.scratch.write("student/parallax/normal_map.glsl", "vec3 f();\n#include \"" + name + "\"\n");
-    EXPECT_INPUT_ERROR(assemble_exercise(unit), "outside the folders", "student/parallax/normal_map.glsl", 2);
+    // The same words as for a missing file, and no path: nothing is learnt about outside files.
+    const auto message = EXPECT_INPUT_ERROR(assemble_exercise(unit), "no such file in this exercise file's folder",
+                                            "student/parallax/normal_map.glsl", 2);
+    EXPECT(message.find("reference") == std::string::npos && message.find(tree.scratch.root().string()) == std::string::npos);
   }
+  // A hard link keeps its path inside the folder while its content is the reference's.
+  fs::create_hard_link(tree.reference / "solution_helpers.glsl", tree.student / "hard.glsl");
+  tree.scratch.write("student/parallax/normal_map.glsl", "vec3 f();\n#include \"hard.glsl\"\n");
+  EXPECT_INPUT_ERROR(assemble_exercise(unit), "hard link", "student/parallax/normal_map.glsl", 2);
+  // "./x.glsl" names an exercise file as much as "x.glsl" does.
+  tree.scratch.write("student/parallax/normal_map.glsl", "#include \"./parallax.glsl\"\n");
+  EXPECT_INPUT_ERROR(assemble_exercise(unit), "compiled on their own", "student/parallax/normal_map.glsl", 1);
   // The exercise file itself a link to the reference answer, or reached through a linked folder.
   fs::remove(tree.student / "normal_map.glsl");
   fs::create_symlink(tree.reference / "normal_map.glsl", tree.student / "normal_map.glsl");

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <regex>
+#include <set>
 
 #include "shadelab/error.hpp"
 
@@ -44,6 +45,52 @@ std::vector<std::string> function_names(const ExerciseSpec& exercise) {
   return names;
 }
 
+// The identifiers a student may see: those written in the objects that are not an instructor's
+// (the student's files, the glue, the lab's shared declarations, the exercise signatures).
+std::set<std::string> public_identifiers(const std::vector<Object>& objects) {
+  static const std::regex identifier(R"([A-Za-z_][A-Za-z0-9_]*)");
+  std::set<std::string> names;
+  for (const Object& o : objects) {
+    const bool instructor_exercise = !o.source->exercise_file.empty() && is_instructor_object(*o.source);
+    if (instructor_exercise) continue;
+    const std::string& text = o.source->source.text;
+    for (std::sregex_iterator it(text.begin(), text.end(), identifier), end; it != end; ++it) names.insert(it->str());
+  }
+  return names;
+}
+
+// Linker messages quote names (`f(float, int)'), never lines, but a name can be an instructor's
+// private helper or global (a call cycle through a reference helper names it). A quoted span
+// with any identifier the student could not have written is replaced.
+void redact_instructor_names(std::vector<Diagnostic>& diagnostics, const std::set<std::string>& allowed) {
+  static const std::regex quoted(R"(`([^`']*)')");
+  static const std::regex identifier(R"([A-Za-z_][A-Za-z0-9_]*)");
+  for (Diagnostic& d : diagnostics) {
+    std::string out;
+    auto last = d.message.cbegin();
+    for (std::sregex_iterator it(d.message.begin(), d.message.end(), quoted), end; it != end; ++it) {
+      const std::string span = (*it)[1];
+      bool shown = true;
+      for (std::sregex_iterator id(span.begin(), span.end(), identifier), stop; id != stop && shown; ++id)
+        shown = allowed.count(id->str()) > 0;
+      out.append(last, (*it)[0].first);
+      out += shown ? (*it)[0].str() : std::string("`(a name in instructor code)'");
+      last = (*it)[0].second;
+    }
+    out.append(last, d.message.cend());
+    d.message = std::move(out);
+  }
+}
+
+// The student object that writes `name` in its own file (not in the declarations put before it).
+const Object* writer_of(const std::string& name, const std::vector<const Object*>& student_objects) {
+  const std::regex word("\\b" + name + "\\b");
+  for (const Object* o : student_objects)
+    for (const std::string& line : o->source->source.lines.at(0))
+      if (std::regex_search(line, word)) return o;
+  return nullptr;
+}
+
 // Linker messages name functions, not lines. One that names an exercise's function is about the
 // file that must define it: say so there, with the signature it must have.
 // Any other linker message is the student's doing when one student file is linked (an isolated
@@ -59,6 +106,8 @@ void locate_link_messages(std::vector<Diagnostic>& diagnostics, const std::vecto
     if (!std::regex_search(d.message, match, quoted_name)) match = std::smatch();
     if (student_objects.size() == 1) d.file = student_objects.front()->source->source.display_names[0];
     if (match.empty()) continue;
+    if (const Object* writer = writer_of(match[1].str(), student_objects); writer && d.file.empty())
+      d.file = writer->source->source.display_names[0];
     for (const ExerciseSpec& exercise : lab.exercises) {
       const auto names = function_names(exercise);
       if (std::find(names.begin(), names.end(), match[1].str()) == names.end()) continue;
@@ -147,11 +196,12 @@ CompiledProgram link_what_is_called(const std::vector<Object>& compiled, const s
   }
   // Not a missing function: the linker's own words (those of the full link if nothing was found).
   const std::string& shown = grew ? log : full_log;
-  result.failure = fmt::format("link error: {}", shown);
   result.diagnostics = map_diagnostics(shown, AssembledSource{});
   std::vector<Object> linked;
   for (const Object* o : needed) linked.push_back(*o);
   locate_link_messages(result.diagnostics, linked, lab);
+  redact_instructor_names(result.diagnostics, public_identifiers(compiled));
+  result.failure = "link error";
   return result;
 }
 

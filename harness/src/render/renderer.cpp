@@ -243,7 +243,10 @@ struct Renderer::State {
           if (e.file != name) unit.other_declarations += e.declarations();
         unit.exercise_file_names = exercise_names;
         unit.display_base = display_base;
-        p.objects.push_back({type, name, assemble_exercise(unit, defines)});
+        // The check's (or --define's) macros are the glue's business: an exercise file gets only
+        // SHADELAB, so no define can change how an instructor's file compiles or make it say where
+        // an identifier of its own appears.
+        p.objects.push_back({type, name, assemble_exercise(unit, {{"SHADELAB", "1"}})});
       }
     }
     return p;

@@ -135,8 +135,8 @@ public:
                          : unit.confidential    ? "cannot open this instructor file; restore it (lab.toml names it)"
                                                 : "cannot open this exercise file; create it (start from the template)");
     if (!is_inside(file, allowed_roots_.front()))
-      refuse({shown, 0}, fmt::format("this file resolves to {}, outside its folder; keep exercise files there, as "
-                                     "real files, not links", file.string()));
+      refuse({shown, 0}, "this file resolves outside its folder; submit real files, not links");
+    refuse_hard_link(file, {shown, 0});
     const int id = add_file(file, read_lines(file, Location{shown, 0}), unit.confidential);
     if (!is_version_directive(unit.version_line))
       refuse({shown, 0}, "the glue shader has no #version line to compile this exercise with");
@@ -273,6 +273,15 @@ private:
     return lines;
   }
 
+  // A hard link's path stays inside the folder while its content may be anyone's (an archive's
+  // hard-link entry can point at the reference): a student's files must be files of their own.
+  void refuse_hard_link(const fs::path& file, const Location& where) const {
+    if (!unit_ || unit_->confidential) return;
+    std::error_code error;
+    if (fs::hard_link_count(file, error) > 1 && !error)
+      refuse(where, "this file is a hard link to another file; submit a copy of your own (cp, not ln)");
+  }
+
   // The quoted name of an #include directive, nullopt for any other line.
   static std::optional<std::string> include_name(std::string_view line, const Location& where) {
     std::string_view body = directive_body(line);
@@ -315,17 +324,24 @@ private:
     const fs::path canonical_path = fs::canonical(resolved.path, error);
     if (error.value() == ELOOP)
       refuse(where, fmt::format("#include \"{}\" is a link loop; replace it with a real GLSL file", name));
-    if (error || !fs::exists(canonical_path))
+    const bool found = !error && fs::exists(canonical_path);
+    const bool allowed = found && std::any_of(allowed_roots_.begin(), allowed_roots_.end(),
+                                              [&](const fs::path& root) { return is_inside(canonical_path, root); });
+    // A student's file learns nothing about the world outside its folder: a file that is not
+    // there and one that is there but outside (through a link) get the same answer, no path.
+    if (unit_ && !unit_->confidential && !allowed)
+      refuse(where, fmt::format("#include \"{}\": no such file in this exercise file's folder (includes resolve "
+                                "there only, as real files, not links that leave it); check the name", name));
+    if (!found)
       refuse(where, fmt::format("#include \"{}\": file not found (looked for {}); check the name, or "
                                 "create the file", name, display(fs::weakly_canonical(resolved.path, error))));
-    const bool allowed = std::any_of(allowed_roots_.begin(), allowed_roots_.end(),
-                                     [&](const fs::path& root) { return is_inside(canonical_path, root); });
     if (!allowed)
       refuse(where, fmt::format("#include \"{}\" resolves to {}, outside the folders shaders may include "
-                                "from (the lab and the submission); keep included files there, as real "
-                                "files, not links", name, canonical_path.string()));
+                                "from ({}); keep included files there, as real files, not links", name,
+                                canonical_path.string(), unit_ ? "the exercise file's own folder" : "the lab folder"));
     if (!fs::is_regular_file(canonical_path))
       refuse(where, fmt::format("#include \"{}\" is not a regular file; include a GLSL source file", name));
+    refuse_hard_link(canonical_path, where);
     resolved.path = canonical_path;
     return resolved;
   }
@@ -356,7 +372,8 @@ private:
         emit(line);
         continue;
       }
-      if (unit_ && std::find(unit_->exercise_file_names.begin(), unit_->exercise_file_names.end(), *name) !=
+      const std::string plain_name = fs::path(*name).lexically_normal().generic_string();  // "./x.glsl" is x.glsl
+      if (unit_ && std::find(unit_->exercise_file_names.begin(), unit_->exercise_file_names.end(), plain_name) !=
                        unit_->exercise_file_names.end())
         refuse(where, fmt::format("#include \"{}\": exercise files are compiled on their own and linked together; "
                                   "its functions are already declared for you, remove this #include", *name));

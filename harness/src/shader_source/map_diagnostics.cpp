@@ -14,11 +14,11 @@ namespace {
 
 // The three location styles seen in practice; the first number is the #line source-string id.
 // Mesa (llvmpipe):  0:12(5): error: syntax error, unexpected ...   (also "preprocessor error")
-const std::regex mesa_line(R"(^\s*(\d{1,9}):(\d{1,9})\(\d{1,9}\):\s*(?:preprocessor\s+)?(error|warning):\s*(.*)$)");
+const std::regex mesa_line(R"(^\s*(\d{1,10}):(-?\d{1,10})\(\d{1,10}\):\s*(?:preprocessor\s+)?(error|warning):\s*(.*)$)");
 // glslang and several mobile drivers:  ERROR: 0:12: 'x' : undeclared identifier
-const std::regex glslang_line(R"(^\s*(ERROR|WARNING):\s*(\d{1,9}):(\d{1,9}):\s*(.*)$)");
+const std::regex glslang_line(R"(^\s*(ERROR|WARNING):\s*(\d{1,10}):(-?\d{1,10}):\s*(.*)$)");
 // NVIDIA:  0(12) : error C0000: syntax error, unexpected ...
-const std::regex nvidia_line(R"(^\s*(\d{1,9})\((\d{1,9})\)\s*:\s*(error|warning)\s*([A-Z]\d+)?\s*:\s*(.*)$)");
+const std::regex nvidia_line(R"(^\s*(\d{1,10})\((-?\d{1,10})\)\s*:\s*(error|warning)\s*([A-Z]\d+)?\s*:\s*(.*)$)");
 // Unlocated messages that still say what they are:  error: linking with uncompiled shader
 const std::regex severity_prefix(R"(^\s*(error|warning)\s*:\s*(.*)$)", std::regex::icase);
 
