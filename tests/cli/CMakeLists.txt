@@ -50,3 +50,12 @@ foreach(case ${LIFECYCLE_CASES})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.lifecycle.${case} PROPERTIES LABELS cli TIMEOUT 120)
 endforeach()
+
+# Renders that must agree: animated texture layers follow the uniform the shader reads.
+foreach(case caustic_frames_follow_fps)
+  add_test(NAME cli.render.${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cases.sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/work/render/${case} ${case}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.render.${case} PROPERTIES LABELS cli TIMEOUT 120)
+endforeach()

@@ -24,6 +24,7 @@ struct TextureSpec {
   std::string filter = "trilinear";
   std::string layers_uniform;             // animated arrays: the uniform that selects layers
   double layers_rate = 0.0;               // layers per unit of that uniform
+  std::string layers_rate_uniform;        // or the uniform that holds that rate (the one the shader reads)
 };
 
 // A mesh: generated or loaded from an OBJ inside the lab folder.

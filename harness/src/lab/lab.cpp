@@ -390,7 +390,16 @@ Lab load_lab(const fs::path& lab_dir_in) {
     if (const toml::table* lf = r.table("layers_from")) {
       TableReader lr(*lf, file, fmt::format("[textures.{}].layers_from", name));
       s.layers_uniform = lr.str("uniform", {}, true);
-      s.layers_rate = lr.num("rate", 1.0);
+      // The rate is a number, or the name of the uniform the shader reads it from: then the
+      // frames uploaded follow `--set caustic_fps=8` as the shader's frame index does.
+      if (const toml::node* rate = lr.node("rate"); rate && rate->is_string()) {
+        s.layers_rate_uniform = lr.str("rate");
+        if (!lab.uniforms.contains(s.layers_rate_uniform) || !lab.uniforms[s.layers_rate_uniform].is_number())
+          lr.fail("rate", fmt::format("names '{}', which [uniforms] must give a number (it is the frame rate the "
+                                      "shader reads)", s.layers_rate_uniform));
+      } else {
+        s.layers_rate = lr.num("rate", 1.0);
+      }
       lr.finish();
     }
     if (!s.request.generator.empty()) {

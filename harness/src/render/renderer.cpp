@@ -424,7 +424,16 @@ RenderResult Renderer::render(const RenderJob& job) {
                                          spec.layers_uniform),
                              lab.toml_file);
           double t = values.contains(spec.layers_uniform) ? double(values[spec.layers_uniform].get<float>()) : 0.0;
-          double f = std::fmod(double(float(t * spec.layers_rate)), double(layers));
+          double rate = spec.layers_rate;
+          if (!spec.layers_rate_uniform.empty()) {
+            const auto& r = values[spec.layers_rate_uniform];
+            if (!r.is_number())
+              throw InputError(fmt::format("[textures.{}] takes its frame rate from '{}', which must be a number",
+                                           spec.name, spec.layers_rate_uniform),
+                               lab.toml_file);
+            rate = double(r.get<float>());
+          }
+          double f = std::fmod(double(float(t * rate)), double(layers));
           if (f < 0) f += layers;
           int i0 = int(std::floor(f)) % layers;
           needed = {i0, (i0 + 1) % layers};

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Renders of the bundled labs that must agree with each other. Usage: render_cases.sh SHADELAB PROJECT_ROOT WORKDIR CASE
+set -uo pipefail
+shadelab=$1 project=$2 work=$3 case=$4
+fail() { echo "FAIL: $*"; exit 1; }
+rm -rf "$work" && mkdir -p "$work"
+render() { "$shadelab" render caillou --root "$project" --reference --cache "$work/cache" --view below \
+             --define TECHNIQUE=3 --define PLAIN_ALBEDO=1 "$@" > "$work/log.txt" 2>&1 || { cat "$work/log.txt"; fail "render $*"; }; }
+case $case in
+  caustic_frames_follow_fps)
+    # The caustic frame the shader reads is floor(u_time * caustic_fps): the frames the harness
+    # uploads must follow the same uniform, so (t, fps) = (0.5, 8) and (0.25, 16) are one image,
+    # and it has caustics (it differs from frame 0's).
+    render --set u_time=0.5 --set caustic_fps=8 -o "$work/slow.png"
+    render --set u_time=0.25 --set caustic_fps=16 -o "$work/fast.png"
+    render --set u_time=0.0 --set caustic_fps=16 -o "$work/frame0.png"
+    "$shadelab" compare "$work/slow.png" "$work/fast.png" --json > "$work/same.json" || fail "compare"
+    "$shadelab" compare "$work/fast.png" "$work/frame0.png" --json > "$work/other.json" || fail "compare"
+    python3 - "$work/same.json" "$work/other.json" <<'PY' || fail "frames do not follow caustic_fps"
+import json, sys
+same, other = (json.load(open(p)) for p in sys.argv[1:3])
+def rmse(d): return d["rmse"] if "rmse" in d else d["metrics"]["rmse"]
+assert rmse(same) < 1e-6, f"(0.5 s, 8 fps) vs (0.25 s, 16 fps): rmse {rmse(same)}"
+assert rmse(other) > 1e-3, f"frame 4 vs frame 0 look alike: rmse {rmse(other)} (no caustics drawn?)"
+PY
+    ;;
+  *) fail "unknown case $case" ;;
+esac
+echo "PASS: $case"
