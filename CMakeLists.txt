@@ -11,6 +11,8 @@ endif()
 
 option(SHADELAB_WITH_VTK "Build the VTK plot tool (needs libvtk9-dev)" ON)
 option(SHADELAB_WITH_GLFW "Build the interactive viewer (needs libglfw3-dev)" ON)
+# OFF builds the tools only (the Gradescope image: `shadelab gradescope` bundles no tests/).
+option(SHADELAB_BUILD_TESTS "Build and register the tests (tests/)" ON)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
@@ -30,4 +32,6 @@ find_package(Threads REQUIRED)
 enable_testing()
 add_subdirectory(harness)
 add_subdirectory(report)
-add_subdirectory(tests)
+if(SHADELAB_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

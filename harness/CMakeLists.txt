@@ -9,7 +9,9 @@ target_compile_definitions(shadelab_core PUBLIC GL_GLEXT_PROTOTYPES
 target_link_libraries(shadelab_core PUBLIC glm::glm OpenImageIO::OpenImageIO fmt::fmt
   nlohmann_json::nlohmann_json PkgConfig::TOMLPP PkgConfig::OSMESA Threads::Threads)
 
+# Zip writing for `shadelab gradescope` (libzip-dev).
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 file(GLOB SHADELAB_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(shadelab ${SHADELAB_CLI_SOURCES})
-target_link_libraries(shadelab PRIVATE shadelab_core CLI11::CLI11)
+target_link_libraries(shadelab PRIVATE shadelab_core CLI11::CLI11 PkgConfig::LIBZIP)
 target_compile_options(shadelab PRIVATE -Wall -Wextra)

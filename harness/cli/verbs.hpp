@@ -10,5 +10,6 @@ void add_list_verb(CLI::App& app, int& exit_code);
 void add_render_verb(CLI::App& app, int& exit_code);
 void add_compare_verb(CLI::App& app, int& exit_code);
 void add_report_verb(CLI::App& app, int& exit_code);
+void add_gradescope_verb(CLI::App& app, int& exit_code);
 
 }  // namespace shadelab::cli

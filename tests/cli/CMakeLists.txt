@@ -50,3 +50,15 @@ foreach(case ${LIFECYCLE_CASES})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.lifecycle.${case} PROPERTIES LABELS cli TIMEOUT 120)
 endforeach()
+
+# `shadelab gradescope`: the autograder zip, and its run_autograder run on flat, folder, empty,
+# linked and ambiguous uploads, a failing shadelab and a time limit (always a results.json).
+set(GRADESCOPE_CASES package reference_full_marks wrong_loses_points compile_error_shown empty_submission
+    grading_fails time_limit links_ignored two_labs bad_input)
+foreach(case ${GRADESCOPE_CASES})
+  add_test(NAME cli.gradescope.${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gradescope_cases.sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/work/gradescope.${case} ${case}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.gradescope.${case} PROPERTIES LABELS cli TIMEOUT 120)
+endforeach()
