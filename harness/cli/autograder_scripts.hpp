@@ -36,8 +36,10 @@ build/harness/shadelab grade --root . --submission reference "${labs[@]}" --json
 python3 - autograder/reference-grade.json <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
-if d["score"] != d["max_score"]:
-    sys.exit(f"setup.sh: the bundled reference scores {d['score']} / {d['max_score']}, not full marks")
+short = [f"{lab['lab']}: {c['name']} ({c['status']}, {c['points']} / {c['max_points']})"
+         for lab in d["labs"] for c in lab["checks"] if c["points"] < c["max_points"]]
+if short:
+    sys.exit("setup.sh: the bundled reference does not score full marks on " + ", ".join(short))
 PY
 echo "setup.sh: shadelab built; the reference scores full marks"
 )SH";
@@ -173,7 +175,7 @@ results, notes, log, out = sys.argv[1:5]
 d = json.load(open(results))
 text = open(notes, errors="replace").read() + "\n" + open(log, errors="replace").read()[-20000:]
 d["output"] = text.strip()
-json.dump(d, open(out, "w", encoding="utf-8"), indent=2, ensure_ascii=False)
+open(out, "w", encoding="utf-8").write(json.dumps(d, indent=2, ensure_ascii=False) + "\n")
 PY
 then
   mv -f "$results.tmp$$" "$results"
