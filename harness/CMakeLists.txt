@@ -5,7 +5,7 @@ target_include_directories(shadelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(shadelab_core PRIVATE -Wall -Wextra)
 target_compile_definitions(shadelab_core PUBLIC GL_GLEXT_PROTOTYPES
-  SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHADELAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(shadelab_core PUBLIC glm::glm OpenImageIO::OpenImageIO fmt::fmt
   nlohmann_json::nlohmann_json PkgConfig::TOMLPP PkgConfig::OSMESA Threads::Threads)
 

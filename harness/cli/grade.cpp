@@ -3,6 +3,13 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <set>
+
 #include "shadelab/error.hpp"
 #include "shadelab/grade.hpp"
 #include "shadelab/text.hpp"
@@ -23,10 +30,59 @@ struct GradeArgs {
   double timeout_s = 10.0;
   std::size_t memory_mb = WorkerOptions{}.memory_mb;
   bool showcases = false, sweeps = false;
+  double budget_s = 0;
+  std::vector<std::string> check_globs, exercise_globs;
+  bool quiet = false;
+  std::optional<double> fail_under;
 };
 
+// NO_COLOR (https://no-color.org): any non-empty value turns colours off.
+bool colours_allowed(int fd) {
+  const char* no_color = std::getenv("NO_COLOR");
+  return ::isatty(fd) && !(no_color && *no_color);
+}
+
+// Progress on stderr: on a terminal one live line rewritten in place; piped, one line per check.
+class ProgressPrinter {
+public:
+  ProgressPrinter() : live_(::isatty(2)) {}
+  ~ProgressPrinter() { clear(); }
+  void operator()(const GradeProgress& p) {
+    double estimate = p.done > 0 ? p.elapsed_s / double(p.done) * double(p.total - p.done) : -1;
+    std::string left = estimate >= 0 ? fmt::format(", ~{:.0f} s left", estimate) : "";
+    if (live_) {
+      std::string line = fmt::format("[{}/{}] {} {} {} ({:.0f} s{})", p.done, p.total, printable(p.lab, false),
+                                     printable(p.check, false), p.finished ? printable(p.status, false) : "…",
+                                     p.elapsed_s, left);
+      fmt::print(stderr, "\r\033[K{}", line);
+      shown_ = true;
+    } else if (p.finished) {
+      fmt::print(stderr, "grade: [{}/{}] {}/{} {} ({:.1f} s{})\n", p.done, p.total, printable(p.lab, false),
+                 printable(p.check, false), printable(p.status, false), p.elapsed_s, left);
+    }
+    std::fflush(stderr);
+  }
+  // Erases the live line, so that the table starts on a clean line.
+  void clear() {
+    if (live_ && shown_) fmt::print(stderr, "\r\033[K");
+    std::fflush(stderr);
+    shown_ = false;
+  }
+
+private:
+  bool live_ = false, shown_ = false;
+};
+
+// A diagnostic's text with its file relative to the submission folder when it lies there.
+std::string diagnostic_text(const nlohmann::json& d) {
+  std::string text = d["text"].get<std::string>(), file = d.value("file", "");
+  if (d.contains("submission_path") && !file.empty() && text.rfind(file + ":", 0) == 0)
+    text = d["submission_path"].get<std::string>() + text.substr(file.size());
+  return text;
+}
+
 void print_table(const nlohmann::json& result) {
-  bool tty = ::isatty(1);
+  bool tty = colours_allowed(1);
   // Everything printed from the result goes through printable(): a student's bytes cannot
   // erase or forge lines of the table (the JSON holds them escaped already; this is for any other).
   auto text = [](const nlohmann::json& s) { return printable(s.get<std::string>()); };
@@ -42,14 +98,32 @@ void print_table(const nlohmann::json& result) {
     fmt::print("\n{} — {}   {:.2f} / {:.2f}\n", text(lab["lab"]), text(lab["title"]),
                lab["score"].get<double>(), lab["max_score"].get<double>());
     fmt::print("  {:<28} {:<8} {:>11}  {}\n", "check", "status", "points", "message");
+    std::set<std::string> shown_diagnostics;
     for (auto& c : lab["checks"]) {
       std::string st = text(c["status"]);
       std::string pad(st.size() < 8 ? 8 - st.size() : 0, ' ');
+      // A compile error repeats under every check of its exercise (and in each message, which
+      // quotes the first diagnostic): its lines are shown once, under the first check.
+      std::string message = text(c["message"]);
+      const nlohmann::json& ds = c["diagnostics"];
+      bool repeated = !ds.empty() && shown_diagnostics.count(ds.dump());
+      bool noted = false;
+      if (!ds.empty()) {
+        std::string quoted = printable(ds[0]["text"].get<std::string>());
+        if (std::size_t at = message.find(quoted); at != std::string::npos) {
+          message.replace(at, quoted.size(), repeated ? "does not compile (same compile error as above)"
+                                                      : "does not compile (below)");
+          noted = repeated;
+        }
+      }
       fmt::print("  {:<28} {}{} {:>5.2f}/{:<5.2f}{} {}\n", text(c["name"]), colour(st), pad,
                  c["points"].get<double>(), c["max_points"].get<double>(), c["bonus"].get<bool>() ? "+" : " ",
-                 text(c["message"]));
-      if (!c["diagnostics"].empty())
-        for (auto& d : c["diagnostics"]) fmt::print("      {}\n", text(d["text"]));
+                 message);
+      if (repeated && !noted) fmt::print("      (same compile error as above)\n");
+      if (!ds.empty() && !repeated) {
+        shown_diagnostics.insert(ds.dump());
+        for (auto& d : ds) fmt::print("      {}\n", printable(diagnostic_text(d)));
+      }
     }
   }
   double bonus = 0;
@@ -84,6 +158,25 @@ void add_grade_verb(CLI::App& app, int& exit_code) {
                   fmt::format("memory limit of the render process (default 4096, at least {} here)",
                               worker_memory_floor_mb()))
       ->check(memory_validator());
+  cmd->add_option("--check", args->check_globs, "grade only the checks whose name matches GLOB (fnmatch; repeatable)");
+  cmd->add_option("--exercise", args->exercise_globs,
+                  "grade only the checks of the exercises matching GLOB (fnmatch; repeatable; 'all' = whole-program checks)");
+  cmd->add_option("--budget", args->budget_s,
+                  "time budget of the submission in seconds: past it, the checks left are `timeout` (default: none)")
+      ->check(seconds_validator());
+  cmd->add_flag("-q,--quiet", args->quiet, "no progress on stderr");
+  cmd->add_option("--fail-under", args->fail_under, "exit 1 when the total score is below SCORE (CI gating)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            try {
+              std::size_t used = 0;
+              double v = std::stod(text, &used);
+              if (used == text.size() && std::isfinite(v)) return {};
+            } catch (const std::exception&) {
+            }
+            return fmt::format("'{}' must be a score (a number, e.g. 8.5)", printable(text));
+          },
+          "SCORE"));
   cmd->callback([args, &exit_code] {
     // Before any grading: a bad output path must not cost a whole run, nor overwrite an input.
     fs::path root = args->root;
@@ -101,13 +194,30 @@ void add_grade_verb(CLI::App& app, int& exit_code) {
     o.worker_memory_mb = args->memory_mb;
     o.showcases = args->showcases;
     o.sweeps = args->sweeps;
-    nlohmann::json result = grade_submission(o);
+    o.budget_s = args->budget_s;
+    o.check_globs = args->check_globs;
+    o.exercise_globs = args->exercise_globs;
+    auto progress = std::make_shared<ProgressPrinter>();
+    if (!args->quiet) o.progress = [progress](const GradeProgress& p) { (*progress)(p); };
+    nlohmann::json result;
+    try {
+      result = grade_submission(o);
+    } catch (...) {
+      progress->clear();  // the error message starts on a line of its own
+      throw;
+    }
+    progress->clear();
     if (!args->json_file.empty()) write_json_atomically(args->json_file, result);
     if (!args->csv_file.empty()) write_text_atomically(args->csv_file, grade_to_csv(result));
     if (!args->junit_file.empty()) write_text_atomically(args->junit_file, grade_to_junit(result));
     if (!args->gradescope_file.empty()) write_json_atomically(args->gradescope_file, grade_to_gradescope(result));
     print_table(result);
     exit_code = 0;
+    if (args->fail_under && result["score"].get<double>() < *args->fail_under) {
+      fmt::print(stderr, "grade: score {:.2f} is below --fail-under {:g}\n", result["score"].get<double>(),
+                 *args->fail_under);
+      exit_code = int(ExitCode::failure);
+    }
   });
 }
 

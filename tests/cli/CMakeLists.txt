@@ -50,3 +50,15 @@ foreach(case ${LIFECYCLE_CASES})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.lifecycle.${case} PROPERTIES LABELS cli TIMEOUT 120)
 endforeach()
+
+# Class scale (issue 14): a hung program costs one timeout, --budget, progress, --check and
+# --exercise globs, a compile error shown once, --fail-under, run metadata.
+set(CLASS_SCALE_CASES timeout_stops_check budget_exhausted progress_lines no_color check_glob compile_error_once
+    fail_under run_metadata)
+foreach(case ${CLASS_SCALE_CASES})
+  add_test(NAME cli.class.${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/class_scale_cases.sh $<TARGET_FILE:shadelab>
+                   ${PROJECT_SOURCE_DIR}/tests/fixtures ${CMAKE_CURRENT_BINARY_DIR}/work/class.${case} ${case}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.class.${case} PROPERTIES LABELS cli TIMEOUT 120)
+endforeach()

@@ -44,7 +44,7 @@ case $case in
   syntax_error_located)
     run "$shadelab" grade --root "$root" --submission "$fixtures/submissions/syntax_error" --cache "$cache" --json "$work/s.json"
     expect_rc 0
-    expect_text "submissions/syntax_error/tiny/colour.glsl:4: error"
+    expect_text "    tiny/colour.glsl:4: error"  # relative to the submission folder
     expect_text "return c * tint;"
     [ "$(json_get "$work/s.json" "d['labs'][0]['checks'][0]['diagnostics'][0]['line']")" = 4 ] || fail "diagnostic line" ;;
   endless_loop_timeout)

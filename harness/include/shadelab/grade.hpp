@@ -2,6 +2,7 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -19,6 +20,15 @@ const char* to_string(Status status);
 // The worse of two statuses (pass < warn < fail < timeout < crash; skip is neutral).
 Status worse(Status a, Status b);
 
+// Where a grade stands, for a progress line: sent as each check starts and as it ends.
+struct GradeProgress {
+  std::size_t done = 0, total = 0;  // checks finished so far / checks this grade runs
+  std::string lab, check;           // the check starting or just finished
+  bool finished = false;            // false: `check` starts now; true: it has its verdict
+  std::string status;               // the verdict ("pass", "timeout", ...) when finished
+  double elapsed_s = 0;             // since grading began
+};
+
 // Options shared by grade, render, report.
 struct GradeOptions {
   std::filesystem::path root = ".";           // holds labs/ and reference/
@@ -31,6 +41,10 @@ struct GradeOptions {
   std::size_t worker_memory_mb = 4096;        // address-space limit of the worker process
   bool showcases = false;                     // also render the lab's [[showcase]] progressions
   bool sweeps = false;                        // also run the lab's [[sweeps]]
+  double budget_s = 0;                        // wall-clock budget of the whole submission; 0 = none
+  std::vector<std::string> check_globs;       // fnmatch globs on check names (any matches); empty = all
+  std::vector<std::string> exercise_globs;    // fnmatch globs on checks' exercises ("all" included); empty = all
+  std::function<void(const GradeProgress&)> progress;  // called as each check starts and ends; may be empty
 };
 
 // The least --memory-mb at which the render worker starts and renders the bundled labs' reference

@@ -102,6 +102,9 @@ public:
   int starts() const { return starts_; }
   // Wall time spent starting worker processes (exec, dynamic linking, GL context), in ms.
   double start_ms() const { return start_ms_; }
+  // {gl_renderer, gl_version} as the worker's GL context reports them (waits for a started
+  // worker to be ready, starts one if none ran); empty when no worker could start.
+  nlohmann::json gl_info();
 
 private:
   void start();
@@ -113,6 +116,7 @@ private:
   double start_ms_ = 0.0;
   bool awaiting_ready_ = false;
   std::chrono::steady_clock::time_point start_time_;
+  nlohmann::json gl_info_ = nlohmann::json::object();
 };
 
 // The child side: reads jobs from `in_fd`, writes results to `out_fd` until EOF. Returns the exit code.

@@ -3,10 +3,13 @@
 #include "shadelab/grade.hpp"
 
 #include <fmt/format.h>
+#include <fnmatch.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <fstream>
 #include <future>
@@ -314,16 +317,80 @@ Status status_of(RenderOutcome o) {
   }
 }
 
-nlohmann::json diagnostics_json(const std::vector<Diagnostic>& ds) {
+// `submission_root` (absolute, the folder holding one folder per lab): a diagnostic located in
+// the submission also gets `submission_path`, its file relative to that folder
+// ("parallax/normal_map.glsl"), which reads the same wherever the grader ran.
+nlohmann::json diagnostics_json(const std::vector<Diagnostic>& ds, const fs::path& submission_root) {
   nlohmann::json out = nlohmann::json::array();
   // A student's bytes (ESC, form feed, invalid UTF-8) are made printable here, at the source, so
   // the JSON and everything derived from it (table, exports, report) carry no raw control bytes.
   for (Diagnostic d : ds) {
+    std::string in_submission;
+    if (!d.file.empty() && !d.instructor_code) {
+      // Display paths start at the grader's working folder (the workers' display_base).
+      fs::path file = fs::absolute(fs::path(d.file)).lexically_normal();
+      fs::path rel = file.lexically_relative(submission_root);
+      if (!rel.empty() && *rel.begin() != "..") in_submission = printable(rel.string());
+    }
     for (std::string* text : {&d.file, &d.severity, &d.message, &d.source_line}) *text = printable(*text);
     for (std::string& line : d.excerpt) line = printable(line);
-    out.push_back(diagnostic_to_json(d));
+    nlohmann::json j = diagnostic_to_json(d);
+    if (!in_submission.empty()) j["submission_path"] = in_submission;
+    out.push_back(std::move(j));
   }
   return out;
+}
+
+// What the checks of one submission share: the clock and the budget, the programs known to
+// hang, and the progress counters.
+struct SubmissionRun {
+  Clock::time_point start = Clock::now();
+  double budget_s = 0;                                 // 0 = no budget
+  std::map<std::string, std::string> hung;             // hang_key → "check C, view V" that timed out
+  std::map<std::string, std::uint64_t> file_hashes;    // exercise file → hash of its contents
+  std::size_t done = 0, total = 0;
+  std::function<void(const GradeProgress&)> progress;
+
+  double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
+  bool budget_exhausted() const { return budget_s > 0 && elapsed_s() >= budget_s; }
+  std::string budget_message() const {
+    return fmt::format("not rendered: budget exhausted (this submission's time budget of {:g} s, --budget, "
+                       "ran out before this check)", budget_s);
+  }
+
+  // What a render's hang depends on: the program, its defines and the exact files compiled for
+  // each exercise (path and contents). Camera and uniforms are left out: a loop that ends for
+  // some views only is rare, and running it again would cost a whole timeout per check.
+  std::string hang_key(const RenderJob& job) {
+    std::string key = job.program + "\n" + job.defines.dump() + "\n";
+    for (auto& [name, file] : job.exercise_files) {
+      auto [it, fresh] = file_hashes.try_emplace(file.path, 0);
+      if (fresh) {
+        std::ifstream in(file.path, std::ios::binary);
+        std::ostringstream text;
+        text << in.rdbuf();
+        it->second = in ? fnv1a(text.str()) : 0;
+      }
+      key += fmt::format("{}={}:{:016x}\n", name, file.path, it->second);
+    }
+    return key;
+  }
+
+  void report(const std::string& lab, const std::string& check, bool finished, const std::string& status = "") {
+    if (finished) ++done;
+    if (progress) progress(GradeProgress{done, total, lab, check, finished, status, elapsed_s()});
+  }
+};
+
+// True when `check` is among those --check/--exercise select (every check when both are empty).
+bool selected(const GradeOptions& o, const CheckSpec& check) {
+  auto any = [](const std::vector<std::string>& globs, const std::string& name) {
+    if (globs.empty()) return true;
+    for (auto& g : globs)
+      if (::fnmatch(g.c_str(), name.c_str(), 0) == 0) return true;
+    return false;
+  };
+  return any(o.check_globs, check.name) && any(o.exercise_globs, check.exercise);
 }
 
 std::string safe_name(std::string s) {
@@ -336,9 +403,10 @@ std::string safe_name(std::string s) {
 class LabGrader {
 public:
   LabGrader(const GradeOptions& o, const Lab& lab, const fs::path& root, const fs::path& cache_dir,
-            RenderWorker& reference_worker, RenderWorker& submission_worker)
+            RenderWorker& reference_worker, RenderWorker& submission_worker, SubmissionRun& run)
       : options_(o), lab_(lab), root_(root), cache_(cache_dir / "renders"), ref_worker_(reference_worker),
-        sub_worker_(submission_worker) {
+        sub_worker_(submission_worker), run_(run) {
+    submission_root_ = fs::absolute(o.submission).lexically_normal();
     reference_dir_ = fs::weakly_canonical(root_ / "reference" / lab.name);
     // Not canonical: a lab folder that is a symlink (to reference/, say) must stay what it
     // claims to be, so that the include resolver's canonical checks see where it really points.
@@ -364,8 +432,11 @@ public:
     if (have_folder && sub_end != real_sub.end())
       refusal = fmt::format("'{}' is a link to {}: submit the files themselves", submission_dir_.string(), real_lab.string());
     for (const CheckSpec& check : lab_.checks) {
+      if (!selected(options_, check)) continue;
+      run_.report(lab_.name, check.name, false);
       std::string why = refusal.empty() ? link_loop(check) : refusal;
       nlohmann::json c = why.empty() ? grade_check(check) : refused(check, why);
+      run_.report(lab_.name, check.name, true, c["status"].get<std::string>());
       score += c["points"].get<double>();
       if (!check.bonus) max_score += check.points;
       checks.push_back(std::move(c));
@@ -476,21 +547,42 @@ private:
     std::string first_problem;
     std::vector<Diagnostic> diagnostics;
     int failing = 0;
+    if (views.empty()) throw InternalError(fmt::format("check {} of lab {} has no view", check.name, lab_.name));
+    // A hung program costs one timeout per grade: a check whose program already timed out, or
+    // one past the submission's budget, is `timeout` without rendering anything.
+    const std::string hang_key = run_.hang_key(make_job(check.program, check.defines, views[0], check.exercise, {}, res));
+    if (run_.budget_exhausted()) return not_rendered(check, views, run_.budget_message());
+    if (auto it = run_.hung.find(hang_key); it != run_.hung.end())
+      return not_rendered(check, views, fmt::format("not rendered: the same program, with the same files, timed out "
+                                                    "in {} (an endless loop?)", it->second));
     // The reference renders run on the reference worker in a second thread while the submission
     // renders here: two processes on two cores. A compile error is the same on every view, so
-    // the submission stops at the first one.
+    // the submission stops at the first one; a timeout would repeat on every view, so it stops there too.
+    std::atomic<std::size_t> views_needed{views.size()};  // the reference stops at the submission's last
     auto reference_future = std::async(std::launch::async, [&] {
       std::vector<RenderResult> out;
-      for (const ViewInstance& view : views)
-        out.push_back(reference_render(make_job(check.program, check.defines, view, "", {}, res)));
+      for (std::size_t i = 0; i < views.size() && i < views_needed; ++i)
+        out.push_back(reference_render(make_job(check.program, check.defines, views[i], "", {}, res)));
       return out;
     });
     std::vector<RenderResult> submissions;
+    std::string unrendered_reason;  // why the views after the submission's last were not rendered
     for (const ViewInstance& view : views) {
+      if (run_.budget_exhausted()) {
+        unrendered_reason = run_.budget_message();
+        break;
+      }
       submissions.push_back(timed(sub_worker_, make_job(check.program, check.defines, view, check.exercise, {}, res)));
       RenderOutcome o = submissions.back().outcome;
       if (o == RenderOutcome::compile_error || o == RenderOutcome::input_error) break;
+      if (o == RenderOutcome::timeout) {
+        run_.hung.emplace(hang_key, fmt::format("check {}, view {}", check.name, view.name));
+        unrendered_reason = fmt::format("not rendered: view {} timed out, and the same program would again", view.name);
+        sub_worker_.prestart();  // the killed worker's successor starts while the reference finishes
+        break;
+      }
     }
+    views_needed = submissions.size();
     std::vector<RenderResult> references = reference_future.get();
     for (std::size_t vi = 0; vi < submissions.size(); ++vi) {
       const ViewInstance& view = views[vi];
@@ -559,7 +651,15 @@ private:
         break;
       }
     }
-    if (views.empty()) throw InternalError(fmt::format("check {} of lab {} has no view", check.name, lab_.name));
+    if (jviews.size() < views.size()) {  // stopped at a timeout or at the budget
+      for (std::size_t i = jviews.size(); i < views.size(); ++i) {
+        jviews.push_back({{"name", views[i].name}, {"status", "timeout"}, {"message", unrendered_reason},
+                          {"metrics", nlohmann::json::object()}});
+        ++failing;
+        if (first_problem.empty()) first_problem = fmt::format("{}: {}", views[i].name, unrendered_reason);
+      }
+      status = worse(status, Status::timeout);
+    }
     double points = check.points * passed / double(views.size());
     std::string message;
     if (status == Status::pass) {
@@ -573,8 +673,19 @@ private:
     }
     return {{"name", check.name},           {"exercise", check.exercise}, {"status", to_string(status)},
             {"points", points},             {"max_points", check.points}, {"bonus", check.bonus},
-            {"message", message},           {"diagnostics", diagnostics_json(diagnostics)},
+            {"message", message},           {"diagnostics", diagnostics_json(diagnostics, submission_root_)},
             {"views", jviews}};
+  }
+
+  // A check none of whose views is rendered (its program hung before, the budget is spent).
+  nlohmann::json not_rendered(const CheckSpec& check, const std::vector<ViewInstance>& views, const std::string& why) {
+    nlohmann::json jviews = nlohmann::json::array();
+    for (auto& v : views)
+      jviews.push_back({{"name", v.name}, {"status", "timeout"}, {"message", why}, {"metrics", nlohmann::json::object()}});
+    return {{"name", check.name},  {"exercise", check.exercise}, {"status", "timeout"},
+            {"points", 0.0},       {"max_points", check.points}, {"bonus", check.bonus},
+            {"message", fmt::format("{}/{} views fail — {}", views.size(), views.size(), why)},
+            {"diagnostics", nlohmann::json::array()},            {"views", jviews}};
   }
 
   ViewInstance view_instance(const std::string& name, const nlohmann::json& params) {
@@ -656,7 +767,8 @@ private:
   RenderCache cache_;
   RenderWorker& ref_worker_;
   RenderWorker& sub_worker_;
-  fs::path reference_dir_, submission_dir_;
+  SubmissionRun& run_;
+  fs::path reference_dir_, submission_dir_, submission_root_;
   std::string fingerprint_;
   nlohmann::json stats_ = nlohmann::json::object();
   std::mutex stats_mutex_;   // the reference thread and the main thread both count
@@ -694,6 +806,39 @@ nlohmann::json grade_submission(const GradeOptions& options) {
     if (!fs::exists(root / "labs" / n / "lab.toml"))
       throw InputError(fmt::format("no lab named '{}' (known: {})", n, fmt::format("{}", fmt::join(list_labs(root / "labs"), ", "))),
                        root / "labs");
+  if (!std::isfinite(options.budget_s) || options.budget_s < 0)
+    throw InputError(fmt::format("the time budget must be a finite number of seconds >= 0 (0 = none), not {}",
+                                 options.budget_s));
+  // The labs load first: the progress line needs the number of checks, and a --check or
+  // --exercise glob that selects nothing is bad input before any render.
+  std::vector<Lab> labs_to_grade;
+  for (auto& n : names) labs_to_grade.push_back(load_lab(root / "labs" / n));
+  SubmissionRun run;
+  run.budget_s = options.budget_s;
+  run.progress = options.progress;
+  auto unmatched = [&](const std::vector<std::string>& globs, const char* flag, const char* what, auto name_of) {
+    std::vector<std::string> known;
+    for (auto& lab : labs_to_grade)
+      for (auto& c : lab.checks)
+        if (std::find(known.begin(), known.end(), name_of(c)) == known.end()) known.push_back(name_of(c));
+    for (auto& g : globs) {
+      bool any = false;
+      for (auto& k : known) any = any || ::fnmatch(g.c_str(), k.c_str(), 0) == 0;
+      if (!any)
+        throw InputError(fmt::format("{} '{}' matches no {} of the labs graded (known: {})", flag, printable(g), what,
+                                     fmt::join(known, ", ")));
+    }
+  };
+  unmatched(options.check_globs, "--check", "check", [](const CheckSpec& c) { return c.name; });
+  unmatched(options.exercise_globs, "--exercise", "check's exercise", [](const CheckSpec& c) { return c.exercise; });
+  std::vector<bool> lab_selected;
+  for (auto& lab : labs_to_grade) {
+    std::size_t n = std::count_if(lab.checks.begin(), lab.checks.end(), [&](auto& c) { return selected(options, c); });
+    run.total += n;
+    lab_selected.push_back(n > 0);  // a lab none of whose checks is selected is left out
+  }
+  if (run.total == 0)
+    throw InputError("--check and --exercise together select no check (each matches some, but never the same one)");
   fs::path cache_dir = options.cache_dir.empty() ? root / ".shadelab-cache" : options.cache_dir;
   WorkerOptions wo;
   wo.root = root;
@@ -719,9 +864,18 @@ nlohmann::json grade_submission(const GradeOptions& options) {
   double score = 0, max_score = 0;
   nlohmann::json labs = nlohmann::json::array();
   auto t0 = Clock::now();
-  for (auto& n : names) {
-    Lab lab = load_lab(root / "labs" / n);
-    LabGrader grader(options, lab, root, cache_dir, reference_worker, submission_worker);
+  run.start = t0;
+  std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  ::gmtime_r(&now, &utc);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  std::vector<std::string> graded_labs;
+  for (std::size_t i = 0; i < labs_to_grade.size(); ++i) {
+    if (!lab_selected[i]) continue;
+    const Lab& lab = labs_to_grade[i];
+    graded_labs.push_back(lab.name);
+    LabGrader grader(options, lab, root, cache_dir, reference_worker, submission_worker, run);
     nlohmann::json l = grader.run();
     score += l["score"].get<double>();
     max_score += l["max_score"].get<double>();
@@ -735,6 +889,23 @@ nlohmann::json grade_submission(const GradeOptions& options) {
                      {"submission_worker_starts", submission_worker.starts()},
                      {"reference_worker_start_ms", reference_worker.start_ms()},
                      {"submission_worker_start_ms", submission_worker.start_ms()}};
+  // How this result was made: enough to tell two runs apart, or to redo one.
+  nlohmann::json gl = submission_worker.gl_info();
+  if (gl.empty()) gl = reference_worker.gl_info();
+  result["run"] = {{"shadelab_version", SHADELAB_VERSION},
+                   {"gl_renderer", gl.value("gl_renderer", "")},
+                   {"gl_version", gl.value("gl_version", "")},
+                   {"date", date},
+                   {"seed", options.seed},
+                   {"options", {{"labs", graded_labs},
+                                {"seed", options.seed},
+                                {"timeout_s", options.render_timeout_s},
+                                {"memory_mb", options.worker_memory_mb},
+                                {"budget_s", options.budget_s > 0 ? nlohmann::json(options.budget_s) : nlohmann::json()},
+                                {"checks", options.check_globs},
+                                {"exercises", options.exercise_globs},
+                                {"showcases", options.showcases},
+                                {"sweeps", options.sweeps}}}};
   return result;
 }
 

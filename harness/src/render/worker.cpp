@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <GL/gl.h>
 #include <fmt/format.h>
 
 #include <chrono>
@@ -189,7 +190,16 @@ int run_render_worker(int in_fd, int out_fd, const fs::path& root, const fs::pat
   } catch (const std::exception& e) {
     startup_error = e.what();
   }
-  if (!send_message(out_fd, startup_error.empty() ? "ready" : startup_error)) return 1;
+  // "ready" and what the GL context is (the Renderer made it current here), for the grade's run record.
+  std::string ready = startup_error;
+  if (startup_error.empty()) {
+    auto gl_string = [](GLenum name) {
+      const GLubyte* text = glGetString(name);
+      return text ? std::string(reinterpret_cast<const char*>(text)) : std::string();
+    };
+    ready = "ready " + nlohmann::json({{"gl_renderer", gl_string(GL_RENDERER)}, {"gl_version", gl_string(GL_VERSION)}}).dump();
+  }
+  if (!send_message(out_fd, ready)) return 1;
   if (!renderer) return 3;
   for (;;) {
     std::uint64_t len = 0;
@@ -289,11 +299,27 @@ void RenderWorker::await_ready() {
     text = "it exited at once (see its message above)";
   }
   start_ms_ += std::chrono::duration<double, std::milli>(Clock::now() - start_time_).count();
+  if (text.rfind("ready ", 0) == 0) {
+    gl_info_ = nlohmann::json::parse(text.substr(6), nullptr, false);
+    if (gl_info_.is_discarded()) gl_info_ = nlohmann::json::object();
+    text = "ready";
+  }
   if (text != "ready") {
     stop();
     throw InternalError(fmt::format("the {}render worker did not start: {}", options_.role.empty() ? "" : options_.role + " ",
                                     text.empty() ? "no answer within 120 s" : text));
   }
+}
+
+nlohmann::json RenderWorker::gl_info() {
+  if (!gl_info_.empty()) return gl_info_;  // the same for every start of this binary
+  try {
+    if (pid_ < 0) start();
+    if (awaiting_ready_) await_ready();
+  } catch (const InternalError&) {
+    // A worker that cannot start says so at its first render; here it only leaves the fields out.
+  }
+  return gl_info_;
 }
 
 void RenderWorker::stop() {
