@@ -27,7 +27,7 @@ case $case in
         || { cat "$work/out.txt"; fail "$c lost points for files it does not call"; }
     done
     [ "$(check_points "$work/g.json" parallax_occlusion)" = "0.0/1.0" ] || fail "the broken file's own check must fail"
-    grep -qF "sub/parallax/parallax_occlusion.glsl:" "$work/out.txt" || { cat "$work/out.txt"; fail "compile error not located"; } ;;
+    grep -qE "^ +parallax/parallax_occlusion.glsl:" "$work/out.txt" || { cat "$work/out.txt"; fail "compile error not located"; } ;;
   wrong_signature_located)
     # A parameter of the wrong type: the glue's call finds no such function at link time. The
     # message is in the student's file and says which signature is expected.

@@ -85,9 +85,9 @@ leaks=$(grep -rlF -- "$token" "$out" 2>/dev/null)
 [ -z "$leaks" ] || { grep -rhF -- "$token" "$out" | head -5; fail "reference text reached: $leaks"; }
 # The attacks did reach the compiler: their errors are in the output, located in the student's files.
 for expected in "undeclared_1" "undeclared_12" "exercise files are compiled on their own" \
-                "sub/parallax/parallax_normal.glsl:1" "sub/bidon/phong_per_material.glsl" "stop here" \
-                "static recursion" "(a name in instructor code)" "sub/caillou/triplanar_weights.glsl:1" \
-                "sub/caillou/water.glsl:1"; do
+                "parallax/parallax_normal.glsl:1" "bidon/phong_per_material.glsl" "stop here" \
+                "static recursion" "(a name in instructor code)" "caillou/triplanar_weights.glsl:1" \
+                "caillou/water.glsl:1"; do  # paths relative to the submission (issue 14)
   grep -qF -- "$expected" "$out/grade.txt" || { cat "$out/grade.txt"; fail "the grade output lacks '$expected'"; }
 done
 echo "PASS: no reference line in any output ($(find "$out" -type f | wc -l) files checked)"
