@@ -1,15 +1,20 @@
-// `shadelab compare A B`: every image metric between a reference and a test image.
+// `shadelab compare A B`: every image metric between a reference and a test image, and, like
+// OpenImageIO's idiff, a verdict against thresholds as the exit code: 0 pass, 1 warn, 2 fail,
+// 4 bad input (unreadable image, sizes differ, bad flag), 3 internal error.
 #include <fmt/format.h>
 
 #include <cmath>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <string>
+#include <vector>
 
 #include "shadelab/error.hpp"
 #include "shadelab/image.hpp"
 #include "shadelab/metrics.hpp"
+#include "shadelab/text.hpp"
 #include "options.hpp"
 #include "verbs.hpp"
 
@@ -22,7 +27,53 @@ struct CompareOptions {
   std::string heatmap_path;
   bool json = false;
   double tolerance = 2.0 / 255.0;
+  std::vector<std::string> fail_thresholds, warn_thresholds;  // METRIC_min=V, METRIC_max=V or V
 };
+
+// --fail ssim_min=0.98: the metric `ssim` must be at least 0.98; --fail rmse_max=0.01: at most.
+// A bare value (--fail 0.004) is max_abs_max=0.004, idiff's -fail: no channel of any pixel
+// may differ by more. The key names are lab.toml's require/expect ones.
+struct Threshold {
+  std::string flag, text;   // "--fail", "ssim_min=0.98": quoted when it is violated
+  std::string metric;       // "ssim"
+  bool at_least = false;    // _min: the metric must be >= limit; _max: <= limit
+  double limit = 0;
+};
+
+Threshold parse_threshold(const std::string& flag, const std::string& text,
+                          const std::map<std::string, double>& metrics) {
+  std::string key = "max_abs_max", value = text;
+  if (auto eq = text.find('='); eq != std::string::npos) key = text.substr(0, eq), value = text.substr(eq + 1);
+  Threshold t{flag, text, "", false, 0};
+  std::size_t used = 0;
+  try {
+    t.limit = std::stod(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (value.empty() || used != value.size() || !std::isfinite(t.limit))
+    throw InputError(fmt::format("{} {}: '{}' is not a number; write {} METRIC_min=VALUE, METRIC_max=VALUE or "
+                                 "VALUE (= max_abs_max=VALUE)",
+                                 flag, printable(text, false), printable(value, false), flag));
+  const std::size_t cut = key.rfind('_');
+  const std::string suffix = cut == std::string::npos ? "" : key.substr(cut + 1);
+  t.metric = cut == std::string::npos ? key : key.substr(0, cut);
+  if (t.metric == "neighbourhood") t.metric = "neighbourhood_failure";  // lab.toml's neighbourhood_max
+  t.at_least = suffix == "min";
+  if ((suffix != "min" && suffix != "max") || !metrics.count(t.metric)) {
+    std::string names;
+    for (auto& [name, v] : metrics) names += (names.empty() ? "" : ", ") + name;
+    throw InputError(fmt::format("{} {}: no threshold '{}'; write METRIC_min=VALUE or METRIC_max=VALUE with a "
+                                 "METRIC among {}",
+                                 flag, printable(text, false), printable(key, false), names));
+  }
+  return t;
+}
+
+// A NaN metric (the test image holds NaNs) meets no threshold.
+bool violated(const Threshold& t, double value) {
+  return std::isnan(value) || (t.at_least ? value < t.limit : value > t.limit);
+}
 
 // The LDR metrics compare RGB: drop alpha, and spread a grey image over R, G and B.
 Image as_rgb(const Image& image) {
@@ -54,6 +105,41 @@ int run_compare(const CompareOptions& options) {
   const double ssim_value = ssim_defined ? ssim(reference, test) : std::nan("");
   const FlipResult flip_result = flip(reference, test);
 
+  // The metrics a threshold can name: compare --json's keys (psnr of identical images is +inf).
+  std::map<std::string, double> metrics = {
+      {"rmse", stats.rmse},           {"psnr", stats.psnr},
+      {"max_abs", stats.max_abs},     {"over_tolerance", stats.over_tolerance},
+      {"nan", double(stats.nan_count)}, {"inf", double(stats.inf_count)},
+      {"neighbourhood_failure", neighbourhood}, {"flip_mean", flip_result.mean},
+      {"flip_median", flip_result.weighted_median}, {"flip_q1", flip_result.first_quartile},
+      {"flip_q3", flip_result.third_quartile}, {"flip_min", flip_result.min},
+      {"flip_max", flip_result.max},  {"ssim", ssim_value}};
+  std::vector<Threshold> thresholds;
+  for (auto& text : options.fail_thresholds) thresholds.push_back(parse_threshold("--fail", text, metrics));
+  for (auto& text : options.warn_thresholds) thresholds.push_back(parse_threshold("--warn", text, metrics));
+  for (auto& t : thresholds)
+    if (t.metric == "ssim" && !ssim_defined)
+      throw InputError(fmt::format("{} {}: SSIM needs images of at least 11x11 pixels (these are {}x{}); "
+                                   "threshold another metric",
+                                   t.flag, t.text, reference.width, reference.height),
+                       options.reference_path);
+  // Every violated threshold is reported; the worst decides: a --fail one fails, a --warn one warns.
+  std::string verdict = "pass";
+  nlohmann::json violations = nlohmann::json::array();
+  std::vector<std::string> violation_lines;
+  for (auto& t : thresholds) {
+    const double value = metrics.at(t.metric);
+    if (!violated(t, value)) continue;
+    const bool fails = t.flag == "--fail";
+    if (fails) verdict = "fail";
+    else if (verdict == "pass") verdict = "warn";
+    violations.push_back({{"threshold", t.flag + " " + t.text}, {"metric", t.metric},
+                          {"value", std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr)}});
+    violation_lines.push_back(fmt::format("{} {:.6g} {} {:.6g} ({} {})", t.metric, value, t.at_least ? "<" : ">",
+                                          t.limit, t.flag, t.text));
+  }
+  const int verdict_code = verdict == "pass" ? kComparePass : verdict == "warn" ? kCompareWarn : kCompareFail;
+
   if (!options.heatmap_path.empty()) write_image(options.heatmap_path, apply_magma(flip_result.error_map));
 
   if (options.json) {
@@ -79,8 +165,9 @@ int run_compare(const CompareOptions& options) {
         {"flip_max", flip_result.max},
     };
     if (!options.heatmap_path.empty()) out["heatmap"] = options.heatmap_path;
+    if (!thresholds.empty()) out["verdict"] = verdict, out["violations"] = violations;
     std::cout << out.dump(2) << "\n";
-    return int(ExitCode::ok);
+    return verdict_code;
   }
 
   const std::string psnr_text = std::isfinite(stats.psnr) ? fmt::format("{:.4f} dB", stats.psnr)
@@ -106,7 +193,11 @@ int run_compare(const CompareOptions& options) {
       "weighted, 1st / 3rd");
   row("flip_min / max", fmt::format("{:.6f} / {:.6f}", flip_result.min, flip_result.max), "");
   if (!options.heatmap_path.empty()) std::cout << "\nFLIP heat map (magma) written to " << options.heatmap_path << "\n";
-  return int(ExitCode::ok);
+  if (!thresholds.empty()) {
+    std::cout << fmt::format("\nverdict    {} (exit {})\n", verdict, verdict_code);
+    for (auto& line : violation_lines) std::cout << "  " << line << "\n";
+  }
+  return verdict_code;
 }
 
 }  // namespace
@@ -120,7 +211,20 @@ void add_compare_verb(CLI::App& app, int& exit_code) {
   verb->add_flag("--json", options->json, "Print one JSON object instead of a table");
   verb->add_option("--tolerance", options->tolerance, "Per-channel tolerance for over_tolerance (default 2/255)")
       ->check(CLI::NonNegativeNumber);
-  verb->callback([options, &exit_code] { exit_code = run_compare(*options); });
+  verb->add_option("--fail", options->fail_thresholds,
+                   "Exit 2 when a metric passes this limit: METRIC_min=V (e.g. ssim_min=0.98), METRIC_max=V "
+                   "(e.g. rmse_max=0.01) or V (= max_abs_max=V, idiff's -fail); repeatable");
+  verb->add_option("--warn", options->warn_thresholds,
+                   "Exit 1 (unless a --fail limit is passed) when a metric passes this limit; same forms; repeatable");
+  // compare's exit 2 means "fail": its bad input is 4 (main.cpp does the same for a usage error).
+  verb->callback([options, &exit_code] {
+    try {
+      exit_code = run_compare(*options);
+    } catch (const InputError& e) {
+      fmt::print(stderr, "error: {}\n", printable(e.located()));
+      exit_code = kCompareBadInput;
+    }
+  });
 }
 
 }  // namespace shadelab::cli

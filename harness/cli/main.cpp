@@ -43,6 +43,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
+    // compare's 2 means "the images differ too much": its usage errors are 4.
+    if (app.got_subcommand("compare")) return shadelab::cli::kCompareBadInput;
     return int(shadelab::ExitCode::bad_input);
   } catch (const shadelab::InputError& e) {
     fmt::print(stderr, "error: {}\n", shadelab::printable(e.located()));

@@ -3,8 +3,8 @@
 usage: check_compare_cli.py MODE SHADELAB ARG [WORK_DIR]
   json      ARG = FLIP data folder: --json numbers match the README (exit 77 when the pair is absent)
   identical ARG = work folder: an image against itself (psnr written as 999, zero errors)
-  missing   ARG = work folder: a missing file gives exit code 2 and a message naming it
-  mismatch  ARG = work folder: images of different sizes give exit code 2 naming the test file
+  missing   ARG = work folder: a missing file gives exit code 4 (compare's bad input: 2 is 'fail') and a message naming it
+  mismatch  ARG = work folder: images of different sizes give exit code 4 naming the test file
 """
 import json
 import os
@@ -102,11 +102,11 @@ def main():
         missing = os.path.join(work, "does_not_exist.png")
         for args in ((missing, present), (present, missing)):
             code, out, err = run(shadelab, *args)
-            if code != 2:
-                fail(f"exit code {code} for {args}, expected 2\n{out}\n{err}")
+            if code != 4:
+                fail(f"exit code {code} for {args}, expected 4\n{out}\n{err}")
             if "does_not_exist.png" not in out + err:
                 fail(f"message does not name the missing file:\n{out}\n{err}")
-        print("ok: missing file -> exit 2, message names it")
+        print("ok: missing file -> exit 4, message names it")
         sys.exit(0)
 
     if mode == "mismatch":
@@ -114,11 +114,11 @@ def main():
         write_png(small, 4, 4, lambda x, y: (10, 20, 30))
         write_png(large, 5, 4, lambda x, y: (10, 20, 30))
         code, out, err = run(shadelab, small, large)
-        if code != 2:
-            fail(f"exit code {code}, expected 2\n{out}\n{err}")
+        if code != 4:
+            fail(f"exit code {code}, expected 4\n{out}\n{err}")
         if "large_5x4.png" not in out + err or "5x4" not in out + err:
             fail(f"message does not name the test file and its size:\n{out}\n{err}")
-        print("ok: size mismatch -> exit 2, message names the file")
+        print("ok: size mismatch -> exit 4, message names the file")
         sys.exit(0)
 
     fail(f"unknown mode {mode}")
