@@ -23,6 +23,8 @@ struct GradeArgs {
   double timeout_s = 10.0;
   std::size_t memory_mb = WorkerOptions{}.memory_mb;
   bool showcases = false, sweeps = false;
+  bool csv_bom = false;
+  GradescopeVisibility gradescope_visibility = GradescopeVisibility::visible;
 };
 
 void print_table(const nlohmann::json& result) {
@@ -72,6 +74,13 @@ void add_grade_verb(CLI::App& app, int& exit_code) {
   cmd->add_option("--csv", args->csv_file, "also write one CSV row per check to FILE");
   cmd->add_option("--junit", args->junit_file, "also write JUnit XML (one testcase per check) to FILE");
   cmd->add_option("--gradescope", args->gradescope_file, "also write Gradescope's results.json to FILE");
+  cmd->add_flag("--csv-bom", args->csv_bom, "start the CSV with a UTF-8 byte order mark (Excel then shows accents)");
+  const std::map<std::string, GradescopeVisibility> visibilities = {
+      {"hidden", GradescopeVisibility::hidden}, {"after_due_date", GradescopeVisibility::after_due_date},
+      {"after_published", GradescopeVisibility::after_published}, {"visible", GradescopeVisibility::visible}};
+  cmd->add_option("--gradescope-visibility", args->gradescope_visibility,
+                  "who sees the Gradescope tests: hidden, after_due_date, after_published, visible (default)")
+      ->transform(CLI::CheckedTransformer(visibilities));
   cmd->add_option("--images", args->image_dir, "write submission/reference/heat-map PNGs under DIR");
   cmd->add_flag("--showcases", args->showcases, "also render each lab's technique progressions (needs --images)");
   cmd->add_flag("--sweeps", args->sweeps, "also run each lab's sweeps (data of the report's plots)");
@@ -103,9 +112,9 @@ void add_grade_verb(CLI::App& app, int& exit_code) {
     o.sweeps = args->sweeps;
     nlohmann::json result = grade_submission(o);
     if (!args->json_file.empty()) write_json_atomically(args->json_file, result);
-    if (!args->csv_file.empty()) write_text_atomically(args->csv_file, grade_to_csv(result));
+    if (!args->csv_file.empty()) write_text_atomically(args->csv_file, grade_to_csv(result, args->csv_bom));
     if (!args->junit_file.empty()) write_text_atomically(args->junit_file, grade_to_junit(result));
-    if (!args->gradescope_file.empty()) write_json_atomically(args->gradescope_file, grade_to_gradescope(result));
+    if (!args->gradescope_file.empty()) write_json_atomically(args->gradescope_file, grade_to_gradescope(result, args->gradescope_visibility));
     print_table(result);
     exit_code = 0;
   });

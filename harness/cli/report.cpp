@@ -1,5 +1,6 @@
 // `shadelab report`: grade (or reuse cached grades of) submissions and write the illustrated
-// HTML report with VTK plots: DIR/index.html (+ DIR/submissions/<name>.html for a class).
+// HTML report with VTK plots: DIR/index.html (+ DIR/submissions/<name>.html for a class), and
+// the class gradebook DIR/gradebook.csv.
 #include <fmt/format.h>
 
 #include <atomic>
@@ -36,6 +37,7 @@ struct ReportArgs {
   std::uint64_t seed = 1;
   double timeout_s = 10.0;
   bool no_plots = false;
+  bool csv_bom = false;
   int jobs = 2;
 };
 
@@ -91,6 +93,7 @@ int run_report(const ReportArgs& args) {
   }
   std::vector<std::optional<report::SubmissionResult>> graded(submission_dirs.size());
   std::vector<std::string> errors;
+  std::vector<std::string> grade_errors(submission_dirs.size());  // per folder, for the gradebook
   std::mutex print_mutex;
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
@@ -115,9 +118,11 @@ int run_report(const ReportArgs& args) {
       } catch (const InputError& e) {
         std::lock_guard lock(print_mutex);
         errors.push_back(fmt::format("{}: {}", dir.string(), e.located()));
+        grade_errors[i] = "could not be graded: " + e.located();
       } catch (const std::exception& e) {
         std::lock_guard lock(print_mutex);
         errors.push_back(fmt::format("{}: internal error: {}", dir.string(), e.what()));
+        grade_errors[i] = fmt::format("could not be graded: internal error: {}", e.what());
       }
     }
   };
@@ -125,6 +130,11 @@ int run_report(const ReportArgs& args) {
   for (int t = 1; t < std::max(1, args.jobs); ++t) threads.emplace_back(worker);
   worker();
   for (auto& t : threads) t.join();
+  // The gradebook lists every student, those that could not be graded too (empty cells, a note).
+  std::vector<GradebookEntry> gradebook;
+  for (auto& r : results) gradebook.push_back({r.name, r.grade, ""});
+  for (std::size_t i = 0; i < graded.size(); ++i)
+    gradebook.push_back({names[i], graded[i] ? graded[i]->grade : nlohmann::json(), grade_errors[i]});
   for (auto& g : graded)
     if (g) results.push_back(std::move(*g));
   for (auto& e : errors) fmt::print(stderr, "report: could not grade {}\n", printable(e));
@@ -135,6 +145,10 @@ int run_report(const ReportArgs& args) {
   options.plots = !args.no_plots;
   options.log = &std::cout;
   report::ReportSummary summary = report::write_report(results, options);
+  const fs::path gradebook_file = fs::path(args.out_dir) / "gradebook.csv";
+  write_text_atomically(gradebook_file, class_gradebook_csv(gradebook, args.csv_bom));
+  fmt::print("report: wrote {} ({} student{})\n", gradebook_file.string(), gradebook.size(),
+             gradebook.size() == 1 ? "" : "s");
   fmt::print("report: wrote {} ({} page{}, {}/{} plots, {:.1f} s)\n", summary.index.string(), summary.pages.size(),
              summary.pages.size() == 1 ? "" : "s", summary.plots_made, summary.plots_requested,
              std::chrono::duration<double>(Clock::now() - start).count());
@@ -158,6 +172,7 @@ void add_report_verb(CLI::App& app, int& exit_code) {
   cmd->add_option("--timeout", args->timeout_s, "wall-clock limit per render in seconds (default 10)")
       ->check(seconds_validator());
   cmd->add_option("--jobs", args->jobs, "submissions graded at the same time (default 2)");
+  cmd->add_flag("--csv-bom", args->csv_bom, "start gradebook.csv with a UTF-8 byte order mark (Excel then shows accents)");
   cmd->add_flag("--no-plots", args->no_plots, "leave the VTK plots out (no Xvfb, no shadelab-plot)");
   cmd->callback([args, &exit_code] { exit_code = run_report(*args); });
 }

@@ -50,3 +50,14 @@ foreach(case ${LIFECYCLE_CASES})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.lifecycle.${case} PROPERTIES LABELS cli TIMEOUT 120)
 endforeach()
+
+# Exports that import: JUnit valid against tests/junit-10.xsd (xmllint), Gradescope's fields, the
+# class gradebook as CSV; compare's idiff-like exit codes (0 pass, 1 warn, 2 fail, 4 bad input).
+set(EXPORT_CASES junit_pass_fail junit_timeout junit_crash gradescope gradebook compare_exit_codes)
+foreach(case ${EXPORT_CASES})
+  add_test(NAME cli.export.${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_cases.sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/work/export.${case} ${case}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.export.${case} PROPERTIES LABELS cli TIMEOUT 120)
+endforeach()

@@ -64,11 +64,29 @@ void write_json_atomically(const std::filesystem::path& path, const nlohmann::js
 // Writes `text` to `path` atomically (temp file in the same folder + rename).
 void write_text_atomically(const std::filesystem::path& path, const std::string& text);
 
-// A grade result as CSV: one row per check (submission, lab, check, exercise, status, points, max_points, bonus, message).
-std::string grade_to_csv(const nlohmann::json& grade);
-// A grade result as JUnit XML: one testsuite per lab, one testcase per check (fail/timeout/crash = failure).
+// A grade result as CSV: one row per check (submission, lab, check, exercise, status, points, max_points,
+// bonus, message); `utf8_bom` starts it with a UTF-8 byte order mark (Excel then reads accents right).
+std::string grade_to_csv(const nlohmann::json& grade, bool utf8_bom = false);
+// A grade result as JUnit XML (tests/junit-10.xsd): one testsuite per lab, one testcase per check
+// with its time; fail = <failure>, timeout/crash = <error>, skip = <skipped/>.
 std::string grade_to_junit(const nlohmann::json& grade);
-// A grade result as Gradescope's autograder results.json: score plus one test per check.
-nlohmann::json grade_to_gradescope(const nlohmann::json& grade);
+// Who sees a Gradescope test and when (Gradescope's own four values).
+enum class GradescopeVisibility { hidden, after_due_date, after_published, visible };
+const char* to_string(GradescopeVisibility visibility);
+// A grade result as Gradescope's autograder results.json: score, execution_time, output, visibility,
+// stdout_visibility, one test per check (bonus checks: max_score 0, tag "bonus", extra credit).
+nlohmann::json grade_to_gradescope(const nlohmann::json& grade,
+                                   GradescopeVisibility visibility = GradescopeVisibility::visible);
+
+// One row of a class gradebook: the student (a folder name), their grade JSON (null when they
+// could not be graded) and a note saying why.
+struct GradebookEntry {
+  std::string student;
+  nlohmann::json grade;
+  std::string note;
+};
+// The class as CSV: student, one column per check ("lab/check"), "<lab>_total" per lab, total,
+// max_total, note.
+std::string class_gradebook_csv(const std::vector<GradebookEntry>& students, bool utf8_bom = false);
 
 }  // namespace shadelab
