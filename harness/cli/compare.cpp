@@ -204,7 +204,7 @@ int run_compare(const CompareOptions& options) {
 
 void add_compare_verb(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<CompareOptions>();
-  CLI::App* verb = app.add_subcommand("compare", "Compare two images: RMSE, PSNR, SSIM, FLIP and more");
+  CLI::App* verb = app.add_subcommand("compare", "Compare two images: RMSE, PSNR, SSIM, FLIP and more; with --fail/--warn, exit 0 pass, 1 warn, 2 fail (4: bad input)");
   verb->add_option("reference", options->reference_path, "Reference image (PNG, EXR, ...)")->required();
   verb->add_option("test", options->test_path, "Test image, same size as the reference")->required();
   verb->add_option("--heatmap", options->heatmap_path, "Write the FLIP error map (magma) to this PNG");

@@ -1,5 +1,6 @@
 // shadelab: grade lab shaders against the reference, compare images, write the report.
-// Typed errors map to exit codes: 0 ran (whatever the score), 2 bad usage or input, 3 internal.
+// Typed errors map to exit codes: 0 ran (whatever the score), 2 bad usage or input, 3 internal
+// (compare: 0 pass, 1 warn, 2 fail, 4 bad usage or input; README says where 1 is used).
 #include <fmt/format.h>
 
 #include <cstdio>
