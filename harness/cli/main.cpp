@@ -1,5 +1,6 @@
 // shadelab: grade lab shaders against the reference, compare images, write the report.
-// Typed errors map to exit codes: 0 ran (whatever the score), 2 bad usage or input, 3 internal.
+// Typed errors map to exit codes: 0 ran (whatever the score), 2 bad usage or input, 3 internal
+// (compare: 0 pass, 1 warn, 2 fail, 4 bad usage or input; README says where 1 is used).
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -44,6 +45,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
+    // compare's 2 means "the images differ too much": its usage errors are 4.
+    if (app.got_subcommand("compare")) return shadelab::cli::kCompareBadInput;
     return int(shadelab::ExitCode::bad_input);
   } catch (const shadelab::InputError& e) {
     fmt::print(stderr, "error: {}\n", shadelab::printable(e.located()));
