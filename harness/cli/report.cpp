@@ -10,6 +10,7 @@
 #include <thread>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,14 +40,85 @@ struct ReportArgs {
   int jobs = 2;
 };
 
-// A class folder holds one submission per subfolder (each with one folder per lab).
-std::vector<fs::path> class_members(const fs::path& class_dir) {
+// One submission of a class: the folder graded and the student it belongs to.
+struct ClassMember {
+  fs::path dir;      // holds the lab folders (may be deeper than the class folder's entry)
+  std::string name;  // the class folder's entry: the student
+};
+
+bool is_archive_litter(const std::string& name) { return name == "__MACOSX" || name.front() == '.'; }
+
+// The lab names a submission folder holds one folder of: --lab, else every lab under ROOT/labs.
+std::vector<std::string> lab_names(const ReportArgs& args) {
+  if (!args.labs.empty()) return args.labs;
+  std::vector<std::string> names;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(fs::path(args.root) / "labs", error))
+    if (entry.is_directory() && fs::exists(entry.path() / "lab.toml")) names.push_back(entry.path().filename().string());
+  return names;
+}
+
+bool holds_a_lab(const fs::path& dir, const std::vector<std::string>& labs) {
+  for (const auto& lab : labs)
+    if (fs::is_directory(dir / lab)) return true;
+  return labs.empty();
+}
+
+// A class folder holds one submission per subfolder (each with one folder per lab), as an
+// unpacked archive really arrives: macOS's __MACOSX/ and hidden entries (.DS_Store, .git) are
+// skipped, a submission wrapped in one more folder (zoe_zip/zoe/parallax) is found inside it,
+// a folder with no lab folder is left out. Each of those is a line in `warnings`.
+std::vector<ClassMember> class_members(const fs::path& class_dir, const std::vector<std::string>& labs,
+                                       std::vector<std::string>& warnings) {
   if (!fs::is_directory(class_dir))
     throw InputError("no such class folder; give a folder with one submission folder per student", class_dir);
-  std::vector<fs::path> members;
-  for (const auto& entry : fs::directory_iterator(class_dir))
-    if (entry.is_directory() && entry.path().filename().string().front() != '.') members.push_back(entry.path());
-  std::sort(members.begin(), members.end());
+  std::vector<ClassMember> members;
+  std::vector<std::string> litter, not_folders;
+  std::vector<fs::path> entries;
+  for (const auto& entry : fs::directory_iterator(class_dir)) entries.push_back(entry.path());
+  std::sort(entries.begin(), entries.end());
+  for (const auto& path : entries) {
+    const std::string name = path.filename().string();
+    if (is_archive_litter(name)) {
+      litter.push_back(name);
+      continue;
+    }
+    if (!fs::is_directory(path)) {
+      not_folders.push_back(name);
+      continue;
+    }
+    // Down through folders that hold exactly one folder (what zipping a folder adds), at most 3.
+    fs::path dir = path;
+    for (int depth = 0; depth < 3 && !holds_a_lab(dir, labs); ++depth) {
+      std::vector<fs::path> inner;
+      for (const auto& e : fs::directory_iterator(dir))
+        if (e.is_directory() && !is_archive_litter(e.path().filename().string())) inner.push_back(e.path());
+      if (inner.size() != 1) break;
+      dir = inner.front();
+    }
+    if (!holds_a_lab(dir, labs)) {
+      warnings.push_back(fmt::format("{}: no lab folder ({}/ ...) in it: not graded; put the lab folders directly "
+                                     "in the student's folder",
+                                     printable(path.string()), labs.empty() ? "LAB" : labs.front()));
+      continue;
+    }
+    if (dir != path)
+      warnings.push_back(fmt::format("{}: the submission is nested one folder deeper, graded {} as student {}",
+                                     printable(path.string()), printable(fs::relative(dir, class_dir).string()),
+                                     printable(name)));
+    members.push_back({dir, name});
+  }
+  auto list = [](const std::vector<std::string>& names) {
+    std::string text;
+    for (const auto& n : names) text += (text.empty() ? "" : ", ") + printable(n);
+    return text;
+  };
+  if (!litter.empty())
+    warnings.push_back(fmt::format("{}: skipped archive litter and hidden entries (not students): {}",
+                                   printable(class_dir.string()), list(litter)));
+  if (!not_folders.empty())
+    warnings.push_back(fmt::format("{}: skipped files that are not submission folders: {}",
+                                   printable(class_dir.string()), list(not_folders)));
   if (members.empty()) throw InputError("the class folder has no submission folders", class_dir);
   return members;
 }
@@ -62,33 +134,52 @@ int run_report(const ReportArgs& args) {
   inputs.insert(inputs.end(), args.grade_jsons.begin(), args.grade_jsons.end());
   if (args.submissions.empty() && args.class_dirs.empty() && args.grade_jsons.empty()) inputs.push_back("student");
   check_outputs({{"-o", args.out_dir, true}}, inputs);
-  std::vector<fs::path> submission_dirs(args.submissions.begin(), args.submissions.end());
+  std::vector<std::string> warnings;
+  std::vector<ClassMember> members;
+  for (const auto& dir : args.submissions) members.push_back({dir, ""});
+  const std::vector<std::string> labs = args.class_dirs.empty() ? std::vector<std::string>{} : lab_names(args);
   for (const auto& class_dir : args.class_dirs)
-    for (auto& member : class_members(class_dir)) submission_dirs.push_back(member);
-  if (submission_dirs.empty() && args.grade_jsons.empty()) submission_dirs.push_back("student");
+    for (auto& member : class_members(class_dir, labs, warnings)) members.push_back(std::move(member));
+  if (members.empty() && args.grade_jsons.empty()) members.push_back({"student", ""});
 
   std::vector<report::SubmissionResult> results;
-  for (const auto& json_file : args.grade_jsons) results.push_back(report::load_grade_json(json_file));
+  for (const auto& json_file : args.grade_jsons) {
+    results.push_back(report::load_grade_json(json_file));
+    fmt::print("report: reused the grade in {} (not graded again)\n", json_file);
+  }
   // Grade `jobs` submissions at a time (each runs its own two render workers), in order of the
   // folders; one that fails to grade is reported and left out, the others still make the report.
-  // Page and data folder names: the folder name, made unique (a/student and b/student, or
-  // "x y" and "x-y", which would share a slug) by the parent's name and then a counter.
+  // Page and data folder names: the student's name, made unique when two collide once slugged or
+  // case-folded (Zoe and zoe, "x y" and "x-y": one file on a case-insensitive disk) by the
+  // parent's name when the parents differ, else a counter; each collision is a warning.
+  std::vector<fs::path> submission_dirs;
   std::vector<std::string> names;
-  std::set<std::string> taken;
-  for (const auto& dir : submission_dirs) {
-    std::string name = dir.filename().string();
+  std::map<std::string, std::pair<std::string, fs::path>> taken;  // key -> (name, folder)
+  auto key = [](const std::string& n) {
+    std::string k;
+    for (char c : n) k += std::isalnum(static_cast<unsigned char>(c)) ? char(std::tolower(c)) : '-';
+    return k;
+  };
+  for (const auto& member : members) {
+    const fs::path& dir = member.dir;
+    std::string name = member.name.empty() ? dir.filename().string() : member.name;
     if (name.empty()) name = fs::absolute(dir).lexically_normal().parent_path().filename().string();
-    auto key = [](const std::string& n) {
-      std::string k;
-      for (char c : n) k += std::isalnum(static_cast<unsigned char>(c)) ? char(std::tolower(c)) : '-';
-      return k;
-    };
-    if (taken.count(key(name)) && !dir.parent_path().filename().empty())
-      name = dir.parent_path().filename().string() + "-" + name;
-    for (int n = 2; taken.count(key(name)); ++n) name = fmt::format("{}-{}", dir.filename().string(), n);
-    taken.insert(key(name));
+    const std::string wanted = name;
+    if (auto clash = taken.find(key(name)); clash != taken.end()) {
+      const fs::path other_parent = clash->second.second.parent_path(), parent = dir.parent_path();
+      if (!parent.filename().empty() && parent.filename() != other_parent.filename() && !member.name.size())
+        name = parent.filename().string() + "-" + name;
+      for (int n = 2; taken.count(key(name)); ++n) name = fmt::format("{}-{}", wanted, n);
+      warnings.push_back(fmt::format("{} and {} have names that collide ({} and {}): reported as {} and {}",
+                                     printable(clash->second.second.string()), printable(dir.string()),
+                                     printable(clash->second.first), printable(wanted), printable(clash->second.first),
+                                     printable(name)));
+    }
+    taken[key(name)] = {name, dir};
+    submission_dirs.push_back(dir);
     names.push_back(name);
   }
+  for (const auto& w : warnings) fmt::print(stderr, "report: warning: {}\n", w);
   std::vector<std::optional<report::SubmissionResult>> graded(submission_dirs.size());
   std::vector<std::string> errors;
   std::mutex print_mutex;
@@ -127,13 +218,17 @@ int run_report(const ReportArgs& args) {
   for (auto& t : threads) t.join();
   for (auto& g : graded)
     if (g) results.push_back(std::move(*g));
-  for (auto& e : errors) fmt::print(stderr, "report: could not grade {}\n", printable(e));
+  for (auto& e : errors) {
+    fmt::print(stderr, "report: could not grade {}\n", printable(e));
+    warnings.push_back("could not grade " + printable(e));
+  }
   if (results.empty()) throw InputError("no submission could be graded (see the messages above)");
 
   report::ReportOptions options;
   options.out_dir = args.out_dir;
   options.plots = !args.no_plots;
   options.log = &std::cout;
+  options.warnings = warnings;
   report::ReportSummary summary = report::write_report(results, options);
   fmt::print("report: wrote {} ({} page{}, {}/{} plots, {:.1f} s)\n", summary.index.string(), summary.pages.size(),
              summary.pages.size() == 1 ? "" : "s", summary.plots_made, summary.plots_requested,

@@ -85,7 +85,7 @@ td.cell.timeout { background:#ece3f8; } td.cell.crash { background:#d6d6d6; } td
 .progression .arrow { color:#7d8493; font-size:22px; align-self:center; }
 figure { margin:0; text-align:center; }
 figure img { display:block; margin:0 auto; border-radius:4px; image-rendering:pixelated; background:#000; }
-figure figcaption { color:#d7dae0; font-size:12.5px; margin-top:6px; max-width:220px; }
+figure figcaption { color:#d7dae0; font-size:12.5px; margin-top:6px; max-width:256px; }
 .plots { display:flex; flex-wrap:wrap; gap:14px; }
 .plots figure { background:#fff; border:1px solid var(--line); border-radius:10px; padding:8px; }
 .plots figure img { image-rendering:auto; background:#fff; max-width:100%; height:auto; }
@@ -107,6 +107,29 @@ pre.diag { background:#1c1e24; color:#eceff4; padding:10px 12px; border-radius:6
 pre.diag .loc { color:#ffb86c; } pre.diag .err { color:#ff6b6b; font-weight:bold; }
 pre.diag .ln { color:#6b7280; } pre.diag .hit { background:#4a2327; display:inline-block; width:100%; }
 nav.toc { display:flex; flex-wrap:wrap; gap:8px 18px; margin:0 0 6px; }
+#class-table .scroll { overflow-x:auto; border:1px solid var(--line); border-radius:10px; }
+#class-table table.grid { border:none; border-radius:0; width:auto; min-width:100%; }
+#class-table .hint { color:var(--muted); font-size:12px; font-weight:400; }
+table.grid th[data-col] { cursor:pointer; white-space:nowrap; }
+table.grid th[data-dir="asc"]::after { content:" ▲"; } table.grid th[data-dir="desc"]::after { content:" ▼"; }
+table.grid th.lab { text-align:center; color:var(--ink); border-left:2px solid var(--line); }
+table.grid .first { border-left:2px solid var(--line); }
+table.grid .name, table.grid .total { position:sticky; background:var(--paper); z-index:1; white-space:nowrap; }
+table.grid th.name, table.grid th.total { background:#fafbfc; z-index:2; }
+table.grid .name { left:0; box-shadow:inset -1px 0 var(--line); }
+table.grid .total { right:0; box-shadow:inset 1px 0 var(--line); text-align:right; }
+td.cell .badge { font-size:10.5px; padding:0 6px; white-space:nowrap; }
+img.zoom { cursor:zoom-in; }
+.zoomed { position:fixed; inset:0; background:rgba(10,11,14,.88); z-index:10; display:flex;
+  flex-direction:column; align-items:center; justify-content:center; gap:8px; color:#d7dae0; cursor:zoom-out; }
+.zoomed[hidden] { display:none; }
+.zoomed img { image-rendering:pixelated; max-width:95vw; object-fit:contain; }
+.compare-button { font:inherit; font-size:12.5px; margin:2px 0 8px; padding:2px 10px; border:1px solid var(--line);
+  border-radius:6px; background:#fff; cursor:pointer; }
+.compare { margin:6px 0 10px; display:flex; flex-direction:column; gap:6px; font-size:13px; color:var(--muted); }
+.compare .stack { position:relative; width:384px; height:384px; padding:0; }
+.compare .stack img { position:absolute; inset:0; width:384px; height:384px; image-rendering:pixelated; }
+.compare input[type=range] { width:240px; vertical-align:middle; }
 footer { color:var(--muted); font-size:12px; margin-top:40px; text-align:center; }
 )CSS";
 
@@ -127,13 +150,15 @@ std::string badge(const std::string& status) {
   return fmt::format("<span class=\"badge {}\">{}</span>", status_class(status), escape_html(status));
 }
 
-// One page's text, with data: URIs for its images.
+// One page's text, with data: URIs for its images. An image whose bytes are already on the page
+// (the reference of a view shared by several checks, the black heat map of a passing view) is
+// embedded once; its repeats copy the first one's src (page_script), which keeps pages small.
 class Page {
 public:
   std::string html;
   int images = 0;
 
-  void image(const fs::path& path, const std::string& alt, int display_width = 0) {
+  void image(const fs::path& path, const std::string& alt, int display_width = 0, const std::string& role = {}) {
     std::string bytes;
     if (path.empty() || !read_file(path, bytes)) {
       html += fmt::format("<div class=\"missing\">{}</div>",
@@ -141,17 +166,27 @@ public:
       return;
     }
     int width = 0, height = 0;
-    std::string size_attributes;
+    std::string attributes;
     if (png_size(bytes, width, height)) {
       // Small renders are shown enlarged with crisp pixels; plots at their own size.
       int shown_width = display_width > 0 ? display_width : width;
       int shown_height = int(std::lround(double(height) * shown_width / width));
-      size_attributes = fmt::format(" width=\"{}\" height=\"{}\"", shown_width, shown_height);
+      attributes = fmt::format(" width=\"{}\" height=\"{}\"", shown_width, shown_height);
     }
-    html += fmt::format("<img alt=\"{}\"{} src=\"data:image/png;base64,{}\">", escape_html(alt), size_attributes,
-                        base64(bytes));
+    if (!role.empty()) attributes += fmt::format(" data-role=\"{}\"", role);
+    if (display_width > 0) attributes += " class=\"zoom\"";
+    const std::string key = fmt::format("{:016x}-{}", fnv1a(bytes), bytes.size());
+    auto [seen, first] = embedded_.emplace(key, fmt::format("img{}", embedded_.size()));
+    if (first)
+      html += fmt::format("<img id=\"{}\" alt=\"{}\"{} src=\"data:image/png;base64,{}\">", seen->second,
+                          escape_html(alt), attributes, base64(bytes));
+    else
+      html += fmt::format("<img alt=\"{}\"{} data-same=\"{}\">", escape_html(alt), attributes, seen->second);
     ++images;
   }
+
+private:
+  std::map<std::string, std::string> embedded_;  // bytes' hash -> id of the <img> holding them
 };
 
 struct PlotRef {
@@ -161,6 +196,7 @@ struct PlotRef {
 
 struct Context {
   std::vector<std::string> notes;
+  std::vector<std::string> warnings;  // the class page's (or the only page's) extra notes
   std::string generated_at;
 };
 
@@ -254,11 +290,13 @@ void write_view(Page& page, const SubmissionResult& submission, const json& view
   for (const auto& [key, label] : panels) {
     page.html += "<figure>";
     page.image(image_path(submission, images.value(key, json())),
-               fmt::format("{} — {}", json_string(view, "name"), label), 192);
+               fmt::format("{} — {}", json_string(view, "name"), label), 256, key);
     page.html += fmt::format("<figcaption>{}</figcaption></figure>", label);
   }
   page.html += "</div><div>";
   page.html += fmt::format("<h4>{} {}</h4>", badge(status), escape_html(json_string(view, "name")));
+  if (images.contains("submission") && images.contains("reference"))
+    page.html += "<button type=\"button\" class=\"compare-button\">compare submission / reference</button>";
   const std::string message = json_string(view, "message");
   if (!message.empty()) page.html += fmt::format("<div class=\"vmsg\">{}</div>", escape_html(message));
   write_metrics(page, view.value("metrics", json::object()));
@@ -352,6 +390,12 @@ void write_notes(Page& page, const std::vector<std::string>& notes) {
   page.html += "</div>";
 }
 
+std::vector<std::string> with_warnings(const Context& context) {
+  std::vector<std::string> notes = context.warnings;
+  notes.insert(notes.end(), context.notes.begin(), context.notes.end());
+  return notes;
+}
+
 std::string page_start(const std::string& title) {
   return fmt::format("<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\">"
                      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
@@ -359,9 +403,51 @@ std::string page_start(const std::string& title) {
                      escape_html(title), page_css, decode_probe_script);
 }
 
+// Runs at the end of the body, so repeated images get their src before the load event. Click on
+// a render: full size over the page. "compare": the submission over the reference, a slider
+// sets where one ends, "flicker" swaps them twice a second (differences blink).
+const char* page_script = R"JS(<script>
+(function(){
+  document.querySelectorAll('img[data-same]').forEach(function(im){
+    im.src=document.getElementById(im.dataset.same).src;});
+  var overlay=document.createElement('div'); overlay.className='zoomed'; overlay.hidden=true;
+  overlay.addEventListener('click',function(){overlay.hidden=true; overlay.innerHTML='';});
+  document.body.appendChild(overlay);
+  document.addEventListener('click',function(e){
+    var t=e.target;
+    if(t.tagName==='IMG'&&t.classList.contains('zoom')&&!t.closest('.compare')){
+      var big=new Image(); big.src=t.src; big.alt=t.alt;
+      big.style.height='min(90vh,'+Math.max(t.naturalHeight,512)+'px)';
+      var cap=document.createElement('div'); cap.textContent=t.alt+' ('+t.naturalWidth+'×'+t.naturalHeight+' px, click to close)';
+      overlay.append(big,cap); overlay.hidden=false;
+    }
+    if(t.classList.contains('compare-button')){
+      var view=t.closest('.view'), old=view.querySelector('.compare');
+      if(old){old.remove(); return;}
+      var sub=view.querySelector('img[data-role=submission]'), ref=view.querySelector('img[data-role=reference]');
+      var box=document.createElement('div'); box.className='compare';
+      box.innerHTML='<div class="stack dark"><img class="ref"><img class="sub"></div>'+
+        '<label>reference ◀ <input type="range" min="0" max="100" value="50"> ▶ submission</label>'+
+        '<label><input type="checkbox" class="flicker"> flicker</label>';
+      var r=box.querySelector('img.ref'), s=box.querySelector('img.sub'), range=box.querySelector('input[type=range]');
+      r.src=ref.src; s.src=sub.src; r.alt=ref.alt; s.alt=sub.alt;
+      function cut(){s.style.clipPath='inset(0 0 0 '+range.value+'%)';}
+      range.addEventListener('input',cut); cut();
+      var timer=null;
+      box.querySelector('.flicker').addEventListener('change',function(e){
+        clearInterval(timer); s.style.visibility='';
+        if(e.target.checked){s.style.clipPath='none'; var on=true;
+          timer=setInterval(function(){on=!on; s.style.visibility=on?'':'hidden';},500);}
+        else cut();});
+      t.after(box);
+    }
+  });
+})();
+</script>)JS";
+
 std::string page_end(const Context& context) {
-  return fmt::format("<footer>shadelab report · generated {}</footer></main></body></html>\n",
-                     escape_html(context.generated_at));
+  return fmt::format("<footer>shadelab report · generated {}</footer></main>{}</body></html>\n",
+                     escape_html(context.generated_at), page_script);
 }
 
 std::map<std::string, int> status_counts(const json& grade) {
@@ -452,7 +538,7 @@ std::string submission_page(const SubmissionResult& submission, const Submission
                            "<div class=\"meter\"><i style=\"width:{:.1f}%\"></i></div></div></div></header><main>",
                            format_number(score), format_number(max_score),
                            100.0 * std::clamp(share(score, max_score), 0.0, 1.0));
-  write_notes(page, context.notes);
+  write_notes(page, back_link.empty() ? with_warnings(context) : context.notes);
 
   // At a glance: every check of every lab in one table, linking to its card.
   page.html += "<section id=\"summary\"><table class=\"summary\"><tr><th>lab</th><th>check</th>"
@@ -576,10 +662,62 @@ std::vector<PlotRef> plan_class_plots(const std::vector<SubmissionResult>& submi
           {plots.add(per_check_spec), "Per-check score across the class"}};
 }
 
+// What a class cell says instead of a bare number when the points say nothing about the work.
+std::string cell_verdict(const json& check) {
+  const std::string status = json_string(check, "status", "skip");
+  if (status == "timeout") return "timeout";
+  if (status == "crash") return "crash";
+  if (status == "skip") return "not attempted";
+  const json diagnostics = check.value("diagnostics", json::array());
+  if (status == "fail" && diagnostics.is_array() && !diagnostics.empty()) return "compile error";
+  return "";
+}
+
+// Sorting on a header click; the layout probe records where the total column is drawn (the
+// tests read it from headless Chromium's DOM); "#sort-COLUMN" in the URL sorts on load.
+const char* class_table_script = R"JS(<script>
+(function(){
+  var table=document.getElementById('scores'); if(!table) return;
+  function sortBy(th){
+    var body=table.tBodies[0], col=+th.dataset.col, dir=th.dataset.dir==='desc'?'asc':'desc';
+    table.querySelectorAll('th[data-col]').forEach(function(h){delete h.dataset.dir;});
+    th.dataset.dir=dir;
+    var rows=Array.prototype.slice.call(body.rows);
+    rows.sort(function(x,y){
+      var a=x.cells[col].dataset.v, b=y.cells[col].dataset.v, na=parseFloat(a), nb=parseFloat(b);
+      var c=(isNaN(na)||isNaN(nb))?String(a).localeCompare(String(b)):na-nb;
+      return dir==='asc'?c:-c;});
+    rows.forEach(function(r){body.appendChild(r);});
+  }
+  table.querySelectorAll('th[data-col]').forEach(function(th){
+    th.addEventListener('click',function(){sortBy(th);});});
+  window.addEventListener('load',function(){
+    var m=/^#sort-(.+)$/.exec(location.hash);
+    if(m){var th=table.querySelector('th[data-key="'+m[1]+'"]'); if(th) sortBy(th);}
+    var box=table.parentNode.getBoundingClientRect(), head=document.getElementById('total-head').getBoundingClientRect();
+    var cell=table.tBodies[0].rows[0].cells[table.tBodies[0].rows[0].cells.length-1].getBoundingClientRect();
+    document.body.dataset.layout=JSON.stringify({viewport:window.innerWidth,
+      box:[box.left,box.right],head:[head.left,head.right],cell:[cell.left,cell.right],
+      order:Array.prototype.map.call(table.tBodies[0].rows,function(r){return r.cells[0].dataset.v;})});
+  });
+})();
+</script>)JS";
+
 std::string class_page(const std::vector<SubmissionResult>& submissions, const std::vector<std::string>& page_names,
                        const std::vector<PlotRef>& plots, const Context& context) {
   Page page;
-  const auto columns = class_columns(submissions);
+  // Checks grouped under their lab: labs in first-seen order, checks in first-seen order.
+  auto columns = class_columns(submissions);
+  std::vector<std::string> lab_order;
+  for (const auto& [lab, check] : columns)
+    if (std::find(lab_order.begin(), lab_order.end(), lab) == lab_order.end()) lab_order.push_back(lab);
+  std::stable_sort(columns.begin(), columns.end(), [&](const auto& x, const auto& y) {
+    return std::find(lab_order.begin(), lab_order.end(), x.first) < std::find(lab_order.begin(), lab_order.end(), y.first);
+  });
+  std::map<std::string, std::string> lab_titles;
+  for (const auto& s : submissions)
+    for (const auto& lab : s.grade.value("labs", json::array()))
+      lab_titles.emplace(json_string(lab, "lab"), json_string(lab, "title", json_string(lab, "lab")));
   double mean = 0;
   for (const auto& s : submissions) mean += share(json_number(s.grade, "score"), json_number(s.grade, "max_score"));
   mean = submissions.empty() ? 0 : mean / submissions.size();
@@ -589,32 +727,61 @@ std::string class_page(const std::vector<SubmissionResult>& submissions, const s
                            "<div class=\"big\">{}<small> % mean</small></div><div class=\"meter\">"
                            "<i style=\"width:{:.1f}%\"></i></div></div></div></header><main>",
                            submissions.size(), format_number(100 * mean, 1), 100 * mean);
-  write_notes(page, context.notes);
+  write_notes(page, with_warnings(context));
   page.html += "<section id=\"class-plots\"><h3>Distribution</h3>";
   write_plots(page, plots, "plots-class");
-  page.html += "</section><section id=\"class-table\"><h3>Scores</h3><div style=\"overflow-x:auto\">"
-               "<table class=\"summary grid\"><tr><th>submission</th>";
-  for (const auto& [lab, check] : columns)
-    page.html += fmt::format("<th title=\"{0}/{1}\">{1}</th>", escape_html(lab), escape_html(check));
-  page.html += "<th class=\"num\">total</th></tr>";
+  // Name and total stay in view (position: sticky) however many checks scroll between them.
+  const std::size_t total_col = columns.size() + 1;
+  page.html += "</section><section id=\"class-table\"><h3>Scores <span class=\"hint\">(click a heading to sort)"
+               "</span></h3><div class=\"scroll\"><table class=\"summary grid\" id=\"scores\"><thead><tr>"
+               "<th rowspan=\"2\" class=\"name\" data-col=\"0\" data-key=\"name\">submission</th>";
+  for (const auto& lab : lab_order) {
+    int span = int(std::count_if(columns.begin(), columns.end(), [&](const auto& c) { return c.first == lab; }));
+    page.html += fmt::format("<th colspan=\"{}\" class=\"lab\" title=\"{}\">{}</th>", span, escape_html(lab),
+                             escape_html(lab_titles[lab]));
+  }
+  page.html += fmt::format("<th rowspan=\"2\" class=\"num total\" id=\"total-head\" data-col=\"{}\" "
+                           "data-key=\"total\">total</th></tr><tr>",
+                           total_col);
+  std::string previous_lab;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    const auto& [lab, check] = columns[c];
+    page.html += fmt::format("<th class=\"check{}\" data-col=\"{}\" data-key=\"{}-{}\" title=\"{}/{}\">{}</th>",
+                             lab != previous_lab ? " first" : "", c + 1, slug(lab), slug(check), escape_html(lab),
+                             escape_html(check), escape_html(check));
+    previous_lab = lab;
+  }
+  page.html += "</tr></thead><tbody>";
   for (std::size_t i = 0; i < submissions.size(); ++i) {
     const auto& s = submissions[i];
-    page.html += fmt::format("<tr><td><a href=\"{}\">{}</a></td>", escape_html(page_names[i]), escape_html(s.name));
+    page.html += fmt::format("<tr><td class=\"name\" data-v=\"{}\"><a href=\"{}\">{}</a></td>", escape_html(s.name),
+                             escape_html(page_names[i]), escape_html(s.name));
+    previous_lab.clear();
     for (const auto& [lab, check_name] : columns) {
+      const std::string first = lab != previous_lab ? " first" : "";
+      previous_lab = lab;
       const json* check = find_check(s.grade, lab, check_name);
       if (!check) {
-        page.html += "<td class=\"cell skip\">—</td>";
+        page.html += fmt::format("<td class=\"cell skip{}\" data-v=\"-1\" title=\"not graded\">—</td>", first);
         continue;
       }
       const std::string status = json_string(*check, "status", "skip");
-      page.html += fmt::format("<td class=\"cell {}\" title=\"{}\">{}</td>", status_class(status),
-                               escape_html(status + ": " + json_string(*check, "message")),
-                               format_number(json_number(*check, "points")));
+      const std::string verdict = cell_verdict(*check);
+      const double points = json_number(*check, "points");
+      const std::string shown = verdict.empty()
+          ? format_number(points)
+          : fmt::format("<span class=\"badge {}\">{}</span>", status_class(status), escape_html(verdict));
+      page.html += fmt::format("<td class=\"cell {}{}\" data-v=\"{}\" title=\"{}\">{}</td>", status_class(status), first,
+                               format_number(points, 4), escape_html(status + ": " + json_string(*check, "message")),
+                               shown);
     }
-    page.html += fmt::format("<td class=\"num\"><b>{}</b> / {}</td></tr>", format_number(json_number(s.grade, "score")),
+    page.html += fmt::format("<td class=\"num total\" data-v=\"{}\"><b>{}</b> / {}</td></tr>",
+                             format_number(json_number(s.grade, "score"), 4),
+                             format_number(json_number(s.grade, "score")),
                              format_number(json_number(s.grade, "max_score")));
   }
-  page.html += "</table></div></section>";
+  page.html += "</tbody></table></div></section>";
+  page.html += class_table_script;
   page.html += page_end(context);
   return page.html;
 }
@@ -684,6 +851,7 @@ ReportSummary write_report(const std::vector<SubmissionResult>& submissions, con
 
   Context context;
   context.generated_at = now_text();
+  context.warnings = options.warnings;
   PlotSet plots(out_dir / "data" / "plots");
   std::vector<SubmissionPlots> submission_plots;
   std::vector<PlotRef> class_plots;

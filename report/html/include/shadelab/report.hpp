@@ -30,6 +30,8 @@ struct ReportOptions {
   bool plots = true;                             // false: no VTK plots at all
   double plot_timeout_s = 120.0;                 // wall-clock limit for the plot process
   std::ostream* log = nullptr;                   // one-line notes (Xvfb started, ...); null: std::cerr
+  std::vector<std::string> warnings;             // about the inputs (class folder quirks, ungraded
+                                                 // folders): shown on the class page, or the only page
 };
 
 // What was written, and what went wrong on the way (also shown in the pages).
