@@ -31,3 +31,18 @@ add_test(NAME report_real_student_and_mutant
          COMMAND ${_report_test} real --shadelab $<TARGET_FILE:shadelab> --png-check $<TARGET_FILE:report_png_check>
                  --source ${PROJECT_SOURCE_DIR} --mutant-of parallax/green_flipped --work ${_report_work}/real)
 set_tests_properties(report_real_student_and_mutant PROPERTIES LABELS "cli;slow" SKIP_RETURN_CODE 77 TIMEOUT 1200)
+
+# Class scale (issue 14): the class table in Chromium at 1280 and 1920 px (total column in view,
+# labs grouping their checks, sorting), class folders as they arrive (__MACOSX, hidden entries,
+# nested, colliding names) and resuming a class run, status badges, a saved grade reused.
+add_test(NAME report_class_layout COMMAND ${_report_test} layout --shadelab $<TARGET_FILE:shadelab> --work ${_report_work}/layout)
+foreach(mode quirks badges)
+  add_test(NAME report_class_${mode}
+           COMMAND ${_report_test} ${mode} --shadelab $<TARGET_FILE:shadelab> --source ${PROJECT_SOURCE_DIR}
+                   --work ${_report_work}/${mode})
+endforeach()
+add_test(NAME report_reuses_saved_grade
+         COMMAND ${_report_test} reuse --shadelab $<TARGET_FILE:shadelab> --png-check $<TARGET_FILE:report_png_check>
+                 --source ${PROJECT_SOURCE_DIR} --work ${_report_work}/reuse)
+set_tests_properties(report_class_layout report_class_quirks report_class_badges report_reuses_saved_grade
+                     PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -5,6 +5,10 @@
   report_test.py html    --shadelab S --png-check C --fixture F --work W
   report_test.py notes   --shadelab S --fixture F --work W
   report_test.py real    --shadelab S --png-check C --source S --work W [--mutant-of LAB/NAME]
+  report_test.py layout  --shadelab S --work W          (class table in Chromium at 1280 and 1920 px)
+  report_test.py quirks  --shadelab S --source S --work W  (class folders as they arrive; resume)
+  report_test.py badges  --shadelab S --source S --work W  (timeout, crash, compile error cells)
+  report_test.py reuse   --shadelab S --png-check C --source S --work W  (grade --json, then report)
 Exit 0 = pass, 1 = fail, 77 = skipped (no chromium / Xvfb / plot tool).
 """
 import argparse
@@ -251,6 +255,8 @@ def test_html(args):
         sub = open(page, encoding="utf-8").read()
         assert_self_contained(sub, page)
         expect('href="../index.html"' in sub, f"{name}'s page does not link back to the class page")
+        assert_lean(sub, page)
+        print(f"{page}: {len(sub.encode()) / 1024:.0f} KiB")
     expect('<td class="cell timeout"' in html and '<td class="cell pass"' in html, "score cells lack status colours")
     dom = dump_dom(index)
     decoded, total = decoded_counts(dom)
@@ -344,6 +350,7 @@ def test_real(args):
         html = open(page, encoding="utf-8").read()
         assert_self_contained(html, page)
         print(f"{page}: {len(html.encode()) / 1024:.0f} KiB")
+        assert_lean(html, page)
         dom = dump_dom(page)
         decoded, total = decoded_counts(dom)
         expect(total > 0 and decoded == total, f"{page}: {decoded}/{total} images decoded")
@@ -354,9 +361,219 @@ def test_real(args):
     png_check(args.png_check, shot, "--width", "1280", "--height", "2000", "--min-stddev", "20", "--min-colours", "200")
 
 
+# --------------------------------------------------------------------------------------------
+PAGE_LIMIT = 2 * 1024 * 1024  # bytes per page: what a course site or a mail takes without fuss
+
+
+def assert_lean(html, name):
+    """At most PAGE_LIMIT bytes, no image embedded twice, every embedded PNG without alpha."""
+    size = len(html.encode())
+    expect(size <= PAGE_LIMIT, f"{name}: {size / 1048576:.2f} MB, over the 2 MB a page may weigh")
+    uris = re.findall(r'src="data:image/png;base64,([^"]*)"', html)
+    expect(len(uris) == len(set(uris)), f"{name}: {len(uris) - len(set(uris))} images embedded more than once")
+    import base64 as b64
+    for uri in uris:
+        header = b64.b64decode(uri[:44])
+        colour_type = header[25]
+        # 4 and 6 carry alpha: a render must be composited over its background before it is saved.
+        expect(colour_type not in (4, 6), f"{name}: an embedded PNG has an alpha channel (colour type {colour_type})")
+
+
+def synthetic_grade(name, labs, pattern):
+    """A grade result with many checks and no images: enough to lay the class table out."""
+    result = {"schema": "shadelab.grade/1", "submission": f"/class/{name}", "seed": 1, "labs": []}
+    score = max_score = 0
+    for lab, count in labs:
+        checks = []
+        for i in range(count):
+            status = pattern(lab, i)
+            points = 2.0 if status == "pass" else 0.0
+            check = {"name": "whole_program" if i == 0 else f"check_with_a_long_name_{i}", "exercise": "x",
+                     "status": status, "points": points, "max_points": 2.0, "message": status, "diagnostics": []}
+            if status == "compile":
+                check["status"] = "fail"
+                check["diagnostics"] = [{"file": f"{lab}/x.glsl", "line": 3, "severity": "error", "message": "syntax"}]
+            checks.append(check)
+            score += points
+            max_score += 2.0
+        result["labs"].append({"lab": lab, "title": f"The {lab} lab", "score": 0, "max_score": 0, "checks": checks})
+    result["score"], result["max_score"] = score, max_score
+    return result
+
+
+def layout_of(page, width):
+    for attempt in (1, 2):
+        proc = chromium(page, "--dump-dom", window=f"{width},900")
+        found = re.search(r'data-layout="([^"]*)"', proc.stdout)
+        if found:
+            import html as htmlmod
+            return json.loads(htmlmod.unescape(found.group(1)))
+        print(f"note: chromium attempt {attempt} gave no layout probe (rc {proc.returncode})")
+    raise Failure(f"the class page's layout probe did not run at {width} px: {proc.stderr[-400:]}")
+
+
+def test_layout(args):
+    if not chromium_path():
+        skip("chromium is not installed (apt-get install chromium)")
+    work = fresh(args.work)
+    labs = [("parallax", 12), ("bidon", 10), ("caillou", 12)]  # 34 checks: wider than any window
+    statuses = ["pass", "fail", "timeout", "crash", "compile", "skip"]
+    inputs = []
+    for n, name in enumerate(["ana", "bruno", "chloe"]):
+        # ana fails every 2nd check, bruno every 3rd, chloe every 4th: three different totals.
+        grade = synthetic_grade(name, labs, lambda lab, i, n=n: "pass" if (i + 1) % (n + 2) else
+                                statuses[1 + (i // (n + 2) + n) % 5])
+        path = os.path.join(work, f"{name}.json")
+        with open(path, "w") as f:
+            json.dump(grade, f)
+        inputs.append((name, grade["score"], path))
+    out = os.path.join(work, "out")
+    report(args, out, *[p for _, _, p in inputs])
+    index = os.path.join(out, "index.html")
+    html = open(index, encoding="utf-8").read()
+    # Two header rows: each lab once, spanning its checks; each check name once per lab.
+    for lab, count in labs:
+        expect(re.search(rf'<th colspan="{count}" class="lab" title="{lab}"><span>The {lab} lab</span></th>', html),
+               f"no header spanning the {count} checks of {lab}")
+    header = html[html.index("<thead>"):html.index("</thead>")]
+    expect(header.count(">whole_program</th>") == len(labs), "whole_program must head one column per lab")
+    for width in (1280, 1920):
+        layout = layout_of(index, width)
+        print(f"{width} px: {layout}")
+        left, right = layout["box"]
+        expect(right - left <= width, f"{width} px: the table's box is wider than the window")
+        for part in ("head", "cell"):
+            a, b = layout[part]
+            expect(left - 0.5 <= a and b <= right + 0.5 and b <= width,
+                   f"{width} px: the total column's {part} is drawn at {a:.0f}..{b:.0f}, outside the visible "
+                   f"{left:.0f}..{right:.0f}")
+    # Sorting on the total: "#sort-total" clicks its header once (highest first).
+    proc = chromium(index, "--dump-dom", window="1280,900")  # load once without the hash: warm profile
+    sorted_page = os.path.join(out, "index.html")
+    layout = None
+    for attempt in (1, 2):
+        browser = chromium_path()
+        profile = tempfile.mkdtemp(prefix="shadelab-chromium-")
+        proc = subprocess.run([browser, "--headless", "--no-sandbox", "--disable-gpu", f"--user-data-dir={profile}",
+                               "--virtual-time-budget=5000", "--dump-dom",
+                               "file://" + os.path.abspath(sorted_page) + "#sort-total"],
+                              capture_output=True, text=True, timeout=120)
+        shutil.rmtree(profile, ignore_errors=True)
+        found = re.search(r'data-layout="([^"]*)"', proc.stdout)
+        if found:
+            import html as htmlmod
+            layout = json.loads(htmlmod.unescape(found.group(1)))
+            break
+    expect(layout, "no layout probe after sorting")
+    want = [name for name, _, _ in sorted(inputs, key=lambda x: -x[1])]
+    expect(want != [name for name, _, _ in inputs], "the fixture's totals must not already be in order")
+    expect(layout["order"] == want, f"sorted on total: {layout['order']}, expected {want}")
+
+
+def tiny_root_copy(source, work):
+    root = os.path.join(source, "tests", "fixtures", "root")
+    return root, os.path.join(root, "reference", "tiny")
+
+
+def class_report(args, root, klass, out, *extra):
+    cmd = [args.shadelab, "report", "--root", root, "--cache", os.path.join(args.work, "cache"), "--class", klass,
+           "-o", out, "--no-plots", "--jobs", "2", *extra]
+    return run(cmd, env=env_without_display(), check=False, timeout=600)
+
+
+def class_rows(index):
+    html = open(index, encoding="utf-8").read()
+    return re.findall(r'<tr><td class="name" data-v="([^"]*)">', html), html
+
+
+def test_quirks(args):
+    work = fresh(args.work)
+    root, reference = tiny_root_copy(args.source, work)
+    klass = os.path.join(work, "class")
+    def student(path):
+        shutil.copytree(reference, os.path.join(klass, path, "tiny"))
+    student("alice")
+    student("__MACOSX/alice")                 # macOS zip metadata: never a student
+    os.makedirs(os.path.join(klass, ".git", "objects"))
+    with open(os.path.join(klass, ".DS_Store"), "wb") as f:
+        f.write(b"\0\0\0\1Bud1")
+    student("zoe_zip/zoe")                    # zipped folder: one level deeper
+    os.makedirs(os.path.join(klass, "zoe_zip", "__MACOSX"))
+    student("Bob")
+    student("bob")                            # collides with Bob once case-folded
+    os.makedirs(os.path.join(klass, "empty", "notes"))  # no lab folder at all
+    out = os.path.join(work, "out")
+    proc = class_report(args, root, klass, out)
+    expect(proc.returncode == 0, f"report exited {proc.returncode}")
+    rows, html = class_rows(os.path.join(out, "index.html"))
+    expect(sorted(rows) == ["Bob", "alice", "bob-2", "zoe_zip"], f"class rows {rows}")
+    for needle in ("__MACOSX", ".git", ".DS_Store", "nested one folder deeper", "zoe_zip/zoe", "collide",
+                   "no lab folder"):
+        expect(needle in proc.stderr, f"stderr lacks a warning mentioning {needle!r}")
+        expect(needle in html[:html.index('id="class-table"')], f"the class page's notes lack {needle!r}")
+    scores = dict(re.findall(r'data-v="([^"]*)"><a href[^>]*>[^<]*</a></td>.*?<td class="num total" data-v="([^"]*)"',
+                             html))
+    expect(scores.get("zoe_zip") == "2", f"zoe_zip (the reference, nested) must score 2/2, got {scores}")
+
+    # A killed class run resumes: what a finished run left in data/ is reused, not graded again.
+    alice_grade = os.path.join(out, "data", "alice", "grade.json")
+    before = os.stat(alice_grade).st_mtime_ns
+    student("carol")
+    time.sleep(0.05)
+    proc = class_report(args, root, klass, out)
+    expect(proc.returncode == 0, f"second report exited {proc.returncode}")
+    expect(re.search(r"reused the cached grade of .*class/alice\b", proc.stdout), "alice must be reused")
+    expect(re.search(r"report: graded .*class/carol\b", proc.stdout), "carol must be graded")
+    expect(os.stat(alice_grade).st_mtime_ns == before, "alice's grade.json was rewritten")
+    rows, _ = class_rows(os.path.join(out, "index.html"))
+    expect("carol" in rows and len(rows) == 5, f"rows after resuming: {rows}")
+
+
+def test_badges(args):
+    work = fresh(args.work)
+    root, reference = tiny_root_copy(args.source, work)
+    klass = os.path.join(work, "class")
+    for name in ("endless_loop", "memory_hog", "syntax_error"):
+        shutil.copytree(os.path.join(args.source, "tests", "fixtures", "submissions", name), os.path.join(klass, name))
+    shutil.copytree(reference, os.path.join(klass, "reference_copy", "tiny"))
+    out = os.path.join(work, "out")
+    proc = class_report(args, root, klass, out, "--timeout", "2")
+    expect(proc.returncode == 0, f"report exited {proc.returncode}")
+    html = open(os.path.join(out, "index.html"), encoding="utf-8").read()
+    rows = dict(re.findall(r'<tr><td class="name" data-v="([^"]*)">(.*?)</tr>', html))
+    expect(set(rows) == {"endless_loop", "memory_hog", "syntax_error", "reference_copy"}, f"rows {list(rows)}")
+    for name, verdict in (("endless_loop", "timeout"), ("memory_hog", "crash"), ("syntax_error", "compile error")):
+        expect(f'">{verdict}</span></td>' in rows[name], f"{name}'s cell must carry a {verdict!r} badge: {rows[name]}")
+    expect("badge" not in rows["reference_copy"].split('class="num total"')[0], "a passing cell shows its points")
+
+
+def test_reuse(args):
+    """The README's first command: grade --json, then report the same grade without grading again."""
+    if not chromium_path():
+        skip("chromium is not installed (apt-get install chromium)")
+    work = fresh(args.work)
+    root = os.path.join(args.source, "tests", "fixtures", "root")
+    results = os.path.join(work, "results")
+    run([args.shadelab, "grade", "--root", root, "--cache", os.path.join(work, "cache"), "--submission",
+         os.path.join(root, "reference"), "--json", os.path.join(results, "grade.json"), "--images", results,
+         "--showcases", "--sweeps"])
+    out = os.path.join(work, "out")
+    proc = run([args.shadelab, "report", "--grade-json", os.path.join(results, "grade.json"), "-o", out, "--no-plots"],
+               env=env_without_display())
+    expect("reused the grade in" in proc.stdout and "not graded again" in proc.stdout,
+           "report must say it reused the saved grade")
+    expect("report: graded" not in proc.stdout, "report graded again")
+    expect(not os.path.exists(os.path.join(out, "data", "reference")), "report wrote a grade of its own")
+    index = os.path.join(out, "index.html")
+    html = open(index, encoding="utf-8").read()
+    decoded, total = decoded_counts(dump_dom(index))
+    expect(total >= 3 and decoded == total, f"the reused grade's pictures: {decoded}/{total} decoded")
+    assert_lean(html, index)
+
+
 def main():
     parser = argparse.ArgumentParser()
-    parser.add_argument("mode", choices=["plot", "html", "notes", "real"])
+    parser.add_argument("mode", choices=["plot", "html", "notes", "real", "layout", "quirks", "badges", "reuse"])
     parser.add_argument("--shadelab")
     parser.add_argument("--plot", default="")
     parser.add_argument("--png-check")
@@ -366,7 +583,8 @@ def main():
     parser.add_argument("--work", required=True)
     args = parser.parse_args()
     try:
-        {"plot": test_plot, "html": test_html, "notes": test_notes, "real": test_real}[args.mode](args)
+        {"plot": test_plot, "html": test_html, "notes": test_notes, "real": test_real, "layout": test_layout,
+         "quirks": test_quirks, "badges": test_badges, "reuse": test_reuse}[args.mode](args)
     except Failure as failure:
         print(f"FAIL: {failure}")
         return 1

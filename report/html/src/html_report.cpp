@@ -108,11 +108,12 @@ pre.diag .loc { color:#ffb86c; } pre.diag .err { color:#ff6b6b; font-weight:bold
 pre.diag .ln { color:#6b7280; } pre.diag .hit { background:#4a2327; display:inline-block; width:100%; }
 nav.toc { display:flex; flex-wrap:wrap; gap:8px 18px; margin:0 0 6px; }
 #class-table .scroll { overflow-x:auto; border:1px solid var(--line); border-radius:10px; }
-#class-table table.grid { border:none; border-radius:0; width:auto; min-width:100%; }
+#class-table table.grid { border:none; border-radius:0; width:auto; min-width:100%; overflow:visible; }
 #class-table .hint { color:var(--muted); font-size:12px; font-weight:400; }
 table.grid th[data-col] { cursor:pointer; white-space:nowrap; }
 table.grid th[data-dir="asc"]::after { content:" ▲"; } table.grid th[data-dir="desc"]::after { content:" ▼"; }
-table.grid th.lab { text-align:center; color:var(--ink); border-left:2px solid var(--line); }
+table.grid th.lab { text-align:left; color:var(--ink); border-left:2px solid var(--line); }
+table.grid th.lab span { position:sticky; left:140px; }  /* the lab's name stays readable while its checks scroll */
 table.grid .first { border-left:2px solid var(--line); }
 table.grid .name, table.grid .total { position:sticky; background:var(--paper); z-index:1; white-space:nowrap; }
 table.grid th.name, table.grid th.total { background:#fafbfc; z-index:2; }
@@ -728,16 +729,14 @@ std::string class_page(const std::vector<SubmissionResult>& submissions, const s
                            "<i style=\"width:{:.1f}%\"></i></div></div></div></header><main>",
                            submissions.size(), format_number(100 * mean, 1), 100 * mean);
   write_notes(page, with_warnings(context));
-  page.html += "<section id=\"class-plots\"><h3>Distribution</h3>";
-  write_plots(page, plots, "plots-class");
   // Name and total stay in view (position: sticky) however many checks scroll between them.
   const std::size_t total_col = columns.size() + 1;
-  page.html += "</section><section id=\"class-table\"><h3>Scores <span class=\"hint\">(click a heading to sort)"
+  page.html += "<section id=\"class-table\"><h3>Scores <span class=\"hint\">(click a heading to sort)"
                "</span></h3><div class=\"scroll\"><table class=\"summary grid\" id=\"scores\"><thead><tr>"
                "<th rowspan=\"2\" class=\"name\" data-col=\"0\" data-key=\"name\">submission</th>";
   for (const auto& lab : lab_order) {
     int span = int(std::count_if(columns.begin(), columns.end(), [&](const auto& c) { return c.first == lab; }));
-    page.html += fmt::format("<th colspan=\"{}\" class=\"lab\" title=\"{}\">{}</th>", span, escape_html(lab),
+    page.html += fmt::format("<th colspan=\"{}\" class=\"lab\" title=\"{}\"><span>{}</span></th>", span, escape_html(lab),
                              escape_html(lab_titles[lab]));
   }
   page.html += fmt::format("<th rowspan=\"2\" class=\"num total\" id=\"total-head\" data-col=\"{}\" "
@@ -781,6 +780,11 @@ std::string class_page(const std::vector<SubmissionResult>& submissions, const s
                              format_number(json_number(s.grade, "max_score")));
   }
   page.html += "</tbody></table></div></section>";
+  if (!plots.empty()) {
+    page.html += "<section id=\"class-plots\"><h3>Distribution</h3>";
+    write_plots(page, plots, "plots-class");
+    page.html += "</section>";
+  }
   page.html += class_table_script;
   page.html += page_end(context);
   return page.html;
