@@ -36,6 +36,7 @@ struct ReportArgs {
   std::string cache_dir;
   std::uint64_t seed = 1;
   double timeout_s = 10.0;
+  std::size_t memory_mb = 4096;
   bool no_plots = false;
   int jobs = 2;
 };
@@ -194,6 +195,7 @@ int run_report(const ReportArgs& args) {
       options.grade.seed = args.seed;
       options.grade.cache_dir = args.cache_dir;
       options.grade.render_timeout_s = args.timeout_s;
+      options.grade.worker_memory_mb = args.memory_mb;
       options.data_dir = fs::path(args.out_dir) / "data";
       options.name = names[i];
       const auto t0 = Clock::now();
@@ -252,6 +254,10 @@ void add_report_verb(CLI::App& app, int& exit_code) {
   cmd->add_option("--cache", args->cache_dir, "render cache folder (default ROOT/.shadelab-cache)");
   cmd->add_option("--timeout", args->timeout_s, "wall-clock limit per render in seconds (default 10)")
       ->check(seconds_validator());
+  cmd->add_option("--memory-mb", args->memory_mb,
+                  fmt::format("memory limit of each render process (default 4096, at least {} here)",
+                              worker_memory_floor_mb()))
+      ->check(memory_validator());
   cmd->add_option("--jobs", args->jobs, "submissions graded at the same time (default 2)");
   cmd->add_flag("--no-plots", args->no_plots, "leave the VTK plots out (no Xvfb, no shadelab-plot)");
   cmd->callback([args, &exit_code] { exit_code = run_report(*args); });

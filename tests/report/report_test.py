@@ -537,10 +537,12 @@ def test_badges(args):
         shutil.copytree(os.path.join(args.source, "tests", "fixtures", "submissions", name), os.path.join(klass, name))
     shutil.copytree(reference, os.path.join(klass, "reference_copy", "tiny"))
     out = os.path.join(work, "out")
-    proc = class_report(args, root, klass, out, "--timeout", "2")
+    # The least --memory-mb accepted here (it grows with the core count): memory_hog dies of it.
+    floor = re.search(r"at least (\d+)", run([args.shadelab, "grade", "--memory-mb", "1"], check=False).stderr).group(1)
+    proc = class_report(args, root, klass, out, "--timeout", "20", "--memory-mb", floor)
     expect(proc.returncode == 0, f"report exited {proc.returncode}")
     html = open(os.path.join(out, "index.html"), encoding="utf-8").read()
-    rows = dict(re.findall(r'<tr><td class="name" data-v="([^"]*)">(.*?)</tr>', html))
+    rows = dict(re.findall(r'<tr><td class="name" data-v="([^"]*)">(.*?)</tr>', html, re.S))
     expect(set(rows) == {"endless_loop", "memory_hog", "syntax_error", "reference_copy"}, f"rows {list(rows)}")
     for name, verdict in (("endless_loop", "timeout"), ("memory_hog", "crash"), ("syntax_error", "compile error")):
         expect(f'">{verdict}</span></td>' in rows[name], f"{name}'s cell must carry a {verdict!r} badge: {rows[name]}")
