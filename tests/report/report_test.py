@@ -117,8 +117,8 @@ def expected_images(grade, with_plots=True):
     for lab in grade["labs"]:
         for check in lab["checks"]:
             views = check.get("views", [])
-            # The page illustrates up to three non-passing views, or the first view when all pass.
-            shown = [v for v in views if v.get("status", "skip") != "pass"][:3] or views[:1]
+            # The page illustrates up to two non-passing views, or the first view when all pass.
+            shown = [v for v in views if v.get("status", "skip") != "pass"][:2] or views[:1]
             for view in shown:
                 count += len([k for k in ("submission", "reference", "heatmap") if view.get("images", {}).get(k)])
         for showcase in lab.get("showcases", []):

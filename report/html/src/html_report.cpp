@@ -16,6 +16,7 @@
 #include "plots.hpp"
 #include "process.hpp"
 #include "shadelab/error.hpp"
+#include "shadelab/image.hpp"
 #include "shadelab/report.hpp"
 
 #include <unistd.h>
@@ -151,6 +152,24 @@ std::string badge(const std::string& status) {
   return fmt::format("<span class=\"badge {}\">{}</span>", status_class(status), escape_html(status));
 }
 
+// A FLIP heat map with each channel rounded to 16 levels: its low-error noise made it the page's
+// heaviest image (~17 KB at 160 px, ~9 KB so), and it shows where the error is, not its 8th bit.
+bool read_posterized(const fs::path& path, std::string& bytes) {
+  try {
+    Image image = read_image(path);
+    for (float& v : image.pixels) v = std::round(std::clamp(v, 0.0f, 1.0f) * 15.0f) / 15.0f;
+    const fs::path temp = fs::temp_directory_path() / fmt::format("shadelab-heat{}-{:x}.png", getpid(),
+                                                                  std::hash<std::string>{}(path.string()));
+    write_image(temp, image);
+    const bool ok = read_file(temp, bytes);
+    std::error_code error;
+    fs::remove(temp, error);
+    return ok;
+  } catch (const std::exception&) {
+    return read_file(path, bytes);
+  }
+}
+
 // One page's text, with data: URIs for its images. An image whose bytes are already on the page
 // (the reference of a view shared by several checks, the black heat map of a passing view) is
 // embedded once; its repeats copy the first one's src (page_script), which keeps pages small.
@@ -161,7 +180,7 @@ public:
 
   void image(const fs::path& path, const std::string& alt, int display_width = 0, const std::string& role = {}) {
     std::string bytes;
-    if (path.empty() || !read_file(path, bytes)) {
+    if (path.empty() || !(role == "heatmap" ? read_posterized(path, bytes) : read_file(path, bytes))) {
       html += fmt::format("<div class=\"missing\">{}</div>",
                           escape_html(path.empty() ? "not rendered" : "missing: " + path.filename().string()));
       return;
@@ -335,6 +354,10 @@ std::string check_id(const json& lab, const json& check) {
   return "check-" + slug(json_string(lab, "lab", "lab")) + "-" + slug(json_string(check, "name", "check"));
 }
 
+// Two failing views show what is wrong and whether it depends on the view; a third made a
+// template's page (every check failing) weigh over 2 MB.
+constexpr std::size_t kIllustratedViews = 2;
+
 void write_check(Page& page, const SubmissionResult& submission, const json& lab, const json& check) {
   const std::string status = json_string(check, "status", "skip");
   page.html += fmt::format("<article class=\"card check {}\" id=\"{}\"><div class=\"check-head\">{}"
@@ -353,12 +376,13 @@ void write_check(Page& page, const SubmissionResult& submission, const json& lab
     // Passing checks fold their views away (a native <details>, no script needed).
     page.html += fmt::format("<details{}><summary>{} view{}</summary>", status == "pass" ? "" : " open",
                              views.size(), views.size() == 1 ? "" : "s");
-    // Pictures for at most three views (the failing ones first, else the first view) and one
+    // Pictures for at most kIllustratedViews views (the failing ones first, else the first view) and one
     // table row for every view: a check has up to a dozen views, and embedding every triptych
     // made a page of ~10 MB.
     std::vector<const json*> illustrated;
     for (const auto& view : views)
-      if (json_string(view, "status", "skip") != "pass" && illustrated.size() < 3) illustrated.push_back(&view);
+      if (json_string(view, "status", "skip") != "pass" && illustrated.size() < kIllustratedViews)
+        illustrated.push_back(&view);
     if (illustrated.empty()) illustrated.push_back(&views[0]);
     for (const json* view : illustrated) write_view(page, submission, *view);
     write_view_table(page, views);
@@ -518,6 +542,17 @@ SubmissionPlots plan_submission_plots(const SubmissionResult& submission, PlotSe
   return planned;
 }
 
+// The submission folder as a reader needs it: relative to where the report was made when below
+// it, else its last two parts. A page is mailed and projected: no home or build folders in it.
+std::string shown_path(const std::string& recorded) {
+  fs::path path(recorded);
+  if (!path.is_absolute()) return recorded;
+  std::error_code error;
+  fs::path relative = path.lexically_relative(fs::current_path(error));
+  if (!error && !relative.empty() && *relative.begin() != "..") return relative.string();
+  return (fs::path("…") / path.parent_path().filename() / path.filename()).string();
+}
+
 std::string submission_page(const SubmissionResult& submission, const SubmissionPlots& plots,
                             const Context& context, const std::string& back_link) {
   const json& grade = submission.grade;
@@ -527,7 +562,7 @@ std::string submission_page(const SubmissionResult& submission, const Submission
   page.html += "<header class=\"top\"><div class=\"inner\"><div>";
   page.html += fmt::format("<h1>shadelab report — {}</h1>", escape_html(submission.name));
   page.html += fmt::format("<div class=\"sub\">submission {} · seed {}{}</div>",
-                           escape_html(json_string(grade, "submission", submission.name)),
+                           escape_html(shown_path(json_string(grade, "submission", submission.name))),
                            escape_html(json_string(grade, "seed", "?")), back_link);
   page.html += "<div class=\"chips\">";
   const auto counts = status_counts(grade);
