@@ -67,7 +67,7 @@ def chromium_path():
     return None
 
 
-def chromium(url_path, *mode, window="1280,2000"):
+def chromium(url_path, *mode, window="1280,2000", fragment=""):
     """Runs headless Chromium on a local file with the flags that keep it offline and quiet."""
     browser = chromium_path()
     profile = tempfile.mkdtemp(prefix="shadelab-chromium-")
@@ -75,7 +75,7 @@ def chromium(url_path, *mode, window="1280,2000"):
         cmd = [browser, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                "--disable-background-networking", "--disable-component-update", "--disable-sync",
                "--hide-scrollbars", f"--user-data-dir={profile}", "--virtual-time-budget=5000",
-               f"--window-size={window}", *mode, "file://" + os.path.abspath(url_path)]
+               f"--window-size={window}", *mode, "file://" + os.path.abspath(url_path) + fragment]
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
         return proc
     finally:
@@ -233,6 +233,19 @@ def test_html(args):
     print(f"images: {decoded} decoded of {total} (expected {want})")
     expect(total == want, f"{total} images on the page, expected {want}")
     expect(decoded == total, f"only {decoded} of {total} images decoded")
+
+    # The page's own script: "compare" stacks the view's submission over its reference with a
+    # slider, a click on a render shows it full size.
+    dom = chromium(index, "--dump-dom", fragment="#compare-first").stdout
+    found = re.search(r'<div class="compare"><div class="stack dark"><img src="data:image/png;base64,([^"]{40})[^"]*" '
+                      r'alt="([^"]*)"><img [^>]*src="data:image/png;base64,([^"]{40})[^"]*" alt="([^"]*)"', dom)
+    expect(found, "#compare-first did not open a comparison of two embedded images")
+    expect("reference" in found.group(2) and "submission" in found.group(4),
+           f"the comparison stacks {found.group(4)!r} over {found.group(2)!r}")
+    expect('type="range"' in dom and 'class="flicker"' in dom, "the comparison lacks its slider or flicker switch")
+    dom = chromium(index, "--dump-dom", fragment="#zoom-first").stdout
+    expect(re.search(r'<div class="zoomed"><img src="data:image/png;base64,', dom),
+           "#zoom-first did not show the render enlarged")
 
     shot = os.path.join(work, "single.png")
     proc = chromium(index, f"--screenshot={shot}")

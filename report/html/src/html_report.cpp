@@ -451,10 +451,11 @@ const char* page_script = R"JS(<script>
       if(old){old.remove(); return;}
       var sub=view.querySelector('img[data-role=submission]'), ref=view.querySelector('img[data-role=reference]');
       var box=document.createElement('div'); box.className='compare';
-      box.innerHTML='<div class="stack dark"><img class="ref"><img class="sub"></div>'+
+      box.innerHTML='<div class="stack dark"></div>'+
         '<label>reference ◀ <input type="range" min="0" max="100" value="50"> ▶ submission</label>'+
         '<label><input type="checkbox" class="flicker"> flicker</label>';
-      var r=box.querySelector('img.ref'), s=box.querySelector('img.sub'), range=box.querySelector('input[type=range]');
+      var r=new Image(), s=new Image(), range=box.querySelector('input[type=range]');
+      box.firstChild.append(r,s);
       r.src=ref.src; s.src=sub.src; r.alt=ref.alt; s.alt=sub.alt;
       function cut(){s.style.clipPath='inset(0 0 0 '+range.value+'%)';}
       range.addEventListener('input',cut); cut();
@@ -466,6 +467,12 @@ const char* page_script = R"JS(<script>
         else cut();});
       t.after(box);
     }
+  });
+  // "#compare-first" / "#zoom-first" in the URL open the first comparison / enlargement (a link
+  // can show a student a comparison; the tests check both in headless Chromium).
+  window.addEventListener('load',function(){
+    var pick={'#compare-first':'.compare-button','#zoom-first':'img.zoom'}[location.hash];
+    var el=pick&&document.querySelector(pick); if(el) el.click();
   });
 })();
 </script>)JS";
