@@ -77,7 +77,7 @@ table.summary { border-collapse:collapse; width:100%; background:var(--paper); b
   border-radius:10px; overflow:hidden; }
 table.summary th, table.summary td { padding:6px 10px; border-bottom:1px solid var(--line); text-align:left; }
 table.summary th { background:#fafbfc; font-size:13px; color:var(--muted); font-weight:600; }
-table.summary td.num { text-align:right; font-variant-numeric:tabular-nums; }
+table.summary td.num { text-align:right; font-variant-numeric:tabular-nums; white-space:nowrap; }
 table.grid td.cell { text-align:center; font-variant-numeric:tabular-nums; }
 td.cell.pass { background:#e3f4ea; } td.cell.warn { background:#fcf1d4; } td.cell.fail { background:#fbe2e2; }
 td.cell.timeout { background:#ece3f8; } td.cell.crash { background:#d6d6d6; } td.cell.skip { background:#f0f0f0; }
