@@ -85,7 +85,7 @@ case $case in
     cp "$fixtures/submissions/syntax_error/tiny/colour.glsl" "$ag/submission/"
     grade_upload
     expect_result "d['score'] == 0"
-    expect_result "'submission/tiny/colour.glsl:4: error' in d['output']" ;;
+    expect_result "'tiny/colour.glsl:4: error' in d['output']" ;;
   empty_submission)
     package "$root"
     grade_upload
@@ -135,13 +135,13 @@ case $case in
     cp "$root/reference/tiny/colour.glsl" "$ag/submission/my-work/tiny2/"
     grade_upload
     expect_result "d['score'] == 2.0 and sum(t['max_score'] for t in d['tests']) == 4.0"
-    expect_result "{t['name']: t['status'] for t in d['tests']} == {'tiny: colour': 'failed', 'tiny2: colour': 'passed'}"
+    expect_result "{t['name']: t['status'] for t in d['tests']} == {'tiny/colour': 'failed', 'tiny2/colour': 'passed'}"
     expect_result "'tiny/colour.glsl not uploaded: graded as the template' in d['output']"
     # --lab packages one lab alone: no ambiguity, a flat file is graded.
     rm -rf "$ag" && package "$two" --lab tiny2
     cp "$root/reference/tiny/colour.glsl" "$ag/submission/"
     grade_upload
-    expect_result "d['score'] == 2.0 and [t['name'] for t in d['tests']] == ['tiny2: colour']" ;;
+    expect_result "d['score'] == 2.0 and [t['name'] for t in d['tests']] == ['tiny2/colour']" ;;
   bad_input)
     run "$shadelab" gradescope -o "$work/a.zip" --root "$root" --lab nosuchlab
     expect_rc 2; expect_text "no lab named 'nosuchlab'"; expect_text "tiny"
