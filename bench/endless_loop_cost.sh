@@ -13,17 +13,7 @@ fixtures=tests/fixtures
 # so each iteration makes 64 dependent texture reads (as tests/fixtures/submissions/endless_loop).
 cp -r student "$work/student"
 cp -r student "$work/student_loop"
-cat >"$work/student_loop/parallax/parallax.glsl" <<'GLSL'
-#define STEP x = texture(height_map, vec2(x, uv.y)).r * 0.5 + fract(x * 1.37 + 0.1) * 0.5;
-#define STEP8 STEP STEP STEP STEP STEP STEP STEP STEP
-vec2 parallax_uv(vec2 uv, vec3 view_dir, float height_scale, sampler2D height_map) {
-  float x = uv.x;
-  while (x < 2.0 + height_scale) {
-    STEP8 STEP8 STEP8 STEP8 STEP8 STEP8 STEP8 STEP8
-  }
-  return vec2(x, uv.y);
-}
-GLSL
+cp tests/fixtures/parallax_endless_loop.glsl "$work/student_loop/parallax/parallax.glsl"
 
 seconds() { # seconds ROOT SUBMISSION LAB: wall time of one grade, in s
   local start end

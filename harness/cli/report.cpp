@@ -38,6 +38,7 @@ struct ReportArgs {
   std::uint64_t seed = 1;
   double timeout_s = 10.0;
   std::size_t memory_mb = 4096;
+  double budget_s = 0;  // per submission, 0 = none
   bool no_plots = false;
   bool csv_bom = false;
   int jobs = 2;
@@ -148,6 +149,17 @@ int run_report(const ReportArgs& args) {
   std::vector<report::SubmissionResult> results;
   for (const auto& json_file : args.grade_jsons) {
     results.push_back(report::load_grade_json(json_file));
+    // Reused only while its inputs are what they were: a stale grade is refused, never shown.
+    const nlohmann::json run = results.back().grade.value("run", nlohmann::json::object());
+    if (run.contains("inputs") && run.contains("root") && results.back().grade.contains("submission")) {
+      const fs::path root = run["root"].get<std::string>();
+      const std::string now = content_fingerprint(
+          {fs::path(results.back().grade["submission"].get<std::string>()), root / "labs", root / "reference"});
+      if (now != run["inputs"].get<std::string>())
+        throw InputError("this grade was made from other inputs (the submission, labs/ or reference/ changed since): "
+                         "run `shadelab grade --json` again, or leave --grade-json out to grade here",
+                         json_file);
+    }
     fmt::print("report: reused the grade in {} (not graded again)\n", json_file);
   }
   // Grade `jobs` submissions at a time (each runs its own two render workers), in order of the
@@ -199,6 +211,7 @@ int run_report(const ReportArgs& args) {
       options.grade.cache_dir = args.cache_dir;
       options.grade.render_timeout_s = args.timeout_s;
       options.grade.worker_memory_mb = args.memory_mb;
+      options.grade.budget_s = args.budget_s;
       options.data_dir = fs::path(args.out_dir) / "data";
       options.name = names[i];
       const auto t0 = Clock::now();
@@ -272,6 +285,9 @@ void add_report_verb(CLI::App& app, int& exit_code) {
                   fmt::format("memory limit of each render process (default 4096, at least {} here)",
                               worker_memory_floor_mb()))
       ->check(memory_validator());
+  cmd->add_option("--budget", args->budget_s,
+                  "wall-clock budget of each submission in seconds: past it, its remaining checks are timeout "
+                  "(default 0 = none)");
   cmd->add_option("--jobs", args->jobs, "submissions graded at the same time (default 2)");
   cmd->add_flag("--csv-bom", args->csv_bom, "start gradebook.csv with a UTF-8 byte order mark (Excel then shows accents)");
   cmd->add_flag("--no-plots", args->no_plots, "leave the VTK plots out (no Xvfb, no shadelab-plot)");

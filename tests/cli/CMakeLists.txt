@@ -19,7 +19,7 @@ set_tests_properties(cli.reference_never_quoted PROPERTIES LABELS cli TIMEOUT 18
 
 # Exercise objects linked per draw: an unused broken or clashing file costs nothing, a wrong
 # signature is located in the student's file.
-foreach(case unused_file_costs_nothing wrong_signature_located)
+foreach(case unused_file_costs_nothing wrong_signature_located hung_file_costs_one_timeout)
   add_test(NAME cli.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/linking_cases.sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/work/${case} ${case}

@@ -42,7 +42,8 @@ grade() { "$shadelab" grade --root "$root" --cache "$cache" "$@"; }
 case $case in
   timeout_stops_check)
     # The first view times out; the second is not rendered, and neither is colour_again (same
-    # program, same files). colour_defined (another define) is rendered and times out once.
+    # program, same files) nor colour_defined (another define, but the same student file hung in
+    # its own isolated check: it hangs wherever it is called).
     start=$(date +%s.%N)
     run grade --submission "$fixtures/submissions/endless_loop" --timeout 2 --quiet --json "$work/t.json"
     end=$(date +%s.%N)
@@ -61,8 +62,9 @@ assert again["status"] == "timeout" and all(v["message"].startswith("not rendere
 assert "check colour, view front" in again["message"], again["message"]
 assert again["stats"]["renders"] == 0, again["stats"]
 defined = checks["colour_defined"]
-assert "did not finish" in defined["views"][0]["message"], defined["views"][0]
-assert defined["views"][1]["message"].startswith("not rendered"), defined["views"][1]
+assert defined["status"] == "timeout" and all(v["message"].startswith("not rendered") for v in defined["views"]), defined
+assert "colour.glsl timed out in check colour" in defined["message"], defined["message"]
+assert defined["stats"]["renders"] == 0, defined["stats"]
 EOF
     # A sanity bound only (figures: bench/endless_loop_cost.sh): two timeouts of 2 s and worker
     # restarts, on a loaded machine; the verdicts above say what was rendered.

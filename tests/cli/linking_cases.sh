@@ -40,6 +40,28 @@ case $case in
       || { cat "$work/out.txt"; fail "the link error is not located in the student's file"; }
     grep -qF "must define \`vec3 phong_per_material(vec3 normal" "$work/out.txt" || { cat "$work/out.txt"; fail "no expected signature"; }
     [ "$(check_points "$work/g.json" blend_albedo)" = "2.0/2.0" ] || fail "blend_albedo must keep its points" ;;
+  hung_file_costs_one_timeout)
+    # parallax_uv never returns (llvmpipe cuts loops after 65535 iterations: 64 dependent reads
+    # per iteration). Its own check times out once; every later check whose program calls it is
+    # `timeout` without rendering; a whole-program check that does not call it is graded.
+    mkdir -p "$sub/parallax" && cp "$project"/student/parallax/*.glsl "$sub/parallax/"
+    cp "$project/tests/fixtures/parallax_endless_loop.glsl" "$sub/parallax/parallax.glsl"
+    "$shadelab" grade --root "$project" --submission "$sub" --lab parallax --cache "$work/cache" --timeout 2 \
+      --json "$work/g.json" > "$work/out.txt" 2>&1 || { cat "$work/out.txt"; fail "grade failed"; }
+    python3 - "$work/g.json" <<'PY' || { cat "$work/out.txt"; fail "a hung file must cost one timeout, and only where it is called"; }
+import json, sys
+d = json.load(open(sys.argv[1]))
+checks = {c["name"]: c for l in d["labs"] for c in l["checks"]}
+views = [v for c in checks.values() for v in c["views"]]
+rendered = [v for v in views if v["status"] == "timeout" and "did not finish" in v.get("message", "")]
+assert len(rendered) == 1, f"{len(rendered)} timeouts were rendered"
+for name in ("parallax_probe", "whole_program_original"):
+    assert all(v["status"] == "timeout" for v in checks[name]["views"]), name
+    assert "parallax.glsl timed out" in checks[name]["message"], checks[name]["message"]
+assert all(v["status"] != "timeout" for v in checks["whole_program"]["views"]), "whole_program does not call parallax_uv"
+assert all(v["status"] != "timeout" for v in checks["normal_map"]["views"])
+PY
+    ;;
   *) fail "unknown case $case" ;;
 esac
 echo "PASS: $case"

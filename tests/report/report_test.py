@@ -364,6 +364,10 @@ def test_real(args):
         assert_self_contained(html, page)
         print(f"{page}: {len(html.encode()) / 1024:.0f} KiB")
         assert_lean(html, page)
+        if os.sep + "submissions" + os.sep in page:
+            run_line = re.search(r'<div class="sub" id="run">([^<]*)</div>', html)
+            expect(run_line is not None and "graded 20" in run_line.group(1) and " · ? · " not in run_line.group(1),
+                   f"{page}: no run metadata (shadelab version, GL renderer and version, date)")
         dom = dump_dom(page)
         decoded, total = decoded_counts(dom)
         expect(total > 0 and decoded == total, f"{page}: {decoded}/{total} images decoded")
@@ -567,7 +571,9 @@ def test_reuse(args):
     if not chromium_path():
         skip("chromium is not installed (apt-get install chromium)")
     work = fresh(args.work)
-    root = os.path.join(args.source, "tests", "fixtures", "root")
+    root = os.path.join(work, "root")  # a copy: the test edits a reference file below
+    shutil.copytree(os.path.join(args.source, "tests", "fixtures", "root"), root,
+                    ignore=shutil.ignore_patterns(".shadelab-cache"))
     results = os.path.join(work, "results")
     run([args.shadelab, "grade", "--root", root, "--cache", os.path.join(work, "cache"), "--submission",
          os.path.join(root, "reference"), "--json", os.path.join(results, "grade.json"), "--images", results,
@@ -584,6 +590,13 @@ def test_reuse(args):
     decoded, total = decoded_counts(dump_dom(index))
     expect(total >= 3 and decoded == total, f"the reused grade's pictures: {decoded}/{total} decoded")
     assert_lean(html, index)
+    # Once an input changed, the saved grade is stale: refused (exit 2, naming the file), never shown.
+    with open(os.path.join(root, "reference", "tiny", "colour.glsl"), "a") as f:
+        f.write("// edited after grading\n")
+    proc = run([args.shadelab, "report", "--grade-json", os.path.join(results, "grade.json"), "-o",
+                os.path.join(work, "stale"), "--no-plots"], env=env_without_display(), check=False)
+    expect(proc.returncode == 2 and "made from other inputs" in proc.stdout + proc.stderr,
+           f"a stale saved grade must be refused (exit {proc.returncode})")
 
 
 def main():

@@ -44,6 +44,9 @@ struct RenderJob {
   glm::vec3 light_position{1, 1.5f, 2};
   nlohmann::json uniforms = nlohmann::json::object(); // overrides of the lab's [uniforms]
   int width = 128, height = 128;
+  // Draw nothing: link what the program really calls and list those exercise files in
+  // stats["exercises_called"] (what a file known to hang would cost this program).
+  bool calls_only = false;
 
   nlohmann::json to_json() const;
   static RenderJob from_json(const nlohmann::json& j);

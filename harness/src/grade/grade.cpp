@@ -348,6 +348,7 @@ struct SubmissionRun {
   double budget_s = 0;                                 // 0 = no budget
   std::map<std::string, std::string> hung;             // hang_key → "check C, view V" that timed out
   std::map<std::string, std::uint64_t> file_hashes;    // exercise file → hash of its contents
+  std::map<std::string, std::string> hung_files;       // file_key of a student file that hung → where
   std::size_t done = 0, total = 0;
   std::function<void(const GradeProgress&)> progress;
 
@@ -363,17 +364,20 @@ struct SubmissionRun {
   // some views only is rare, and running it again would cost a whole timeout per check.
   std::string hang_key(const RenderJob& job) {
     std::string key = job.program + "\n" + job.defines.dump() + "\n";
-    for (auto& [name, file] : job.exercise_files) {
-      auto [it, fresh] = file_hashes.try_emplace(file.path, 0);
-      if (fresh) {
-        std::ifstream in(file.path, std::ios::binary);
-        std::ostringstream text;
-        text << in.rdbuf();
-        it->second = in ? fnv1a(text.str()) : 0;
-      }
-      key += fmt::format("{}={}:{:016x}\n", name, file.path, it->second);
-    }
+    for (auto& [name, file] : job.exercise_files) key += fmt::format("{}={}\n", name, file_key(file.path));
     return key;
+  }
+
+  // A file by path and contents.
+  std::string file_key(const std::string& path) {
+    auto [it, fresh] = file_hashes.try_emplace(path, 0);
+    if (fresh) {
+      std::ifstream in(path, std::ios::binary);
+      std::ostringstream text;
+      text << in.rdbuf();
+      it->second = in ? fnv1a(text.str()) : 0;
+    }
+    return fmt::format("{}:{:016x}", path, it->second);
   }
 
   void report(const std::string& lab, const std::string& check, bool finished, const std::string& status = "") {
@@ -555,6 +559,7 @@ private:
     if (auto it = run_.hung.find(hang_key); it != run_.hung.end())
       return not_rendered(check, views, fmt::format("not rendered: the same program, with the same files, timed out "
                                                     "in {} (an endless loop?)", it->second));
+    if (std::string why = calls_a_hung_file(check, views[0], res); !why.empty()) return not_rendered(check, views, why);
     // The reference renders run on the reference worker in a second thread while the submission
     // renders here: two processes on two cores. A compile error is the same on every view, so
     // the submission stops at the first one; a timeout would repeat on every view, so it stops there too.
@@ -577,6 +582,10 @@ private:
       if (o == RenderOutcome::compile_error || o == RenderOutcome::input_error) break;
       if (o == RenderOutcome::timeout) {
         run_.hung.emplace(hang_key, fmt::format("check {}, view {}", check.name, view.name));
+        // In an isolated check the one student file is the one that hangs.
+        for (auto& [name, file] : make_job(check.program, check.defines, view, check.exercise, {}, res).exercise_files)
+          if (!file.confidential && check.exercise != "all")
+            run_.hung_files.emplace(run_.file_key(file.path), fmt::format("check {}, view {}", check.name, view.name));
         unrendered_reason = fmt::format("not rendered: view {} timed out, and the same program would again", view.name);
         sub_worker_.prestart();  // the killed worker's successor starts while the reference finishes
         break;
@@ -675,6 +684,30 @@ private:
             {"points", points},             {"max_points", check.points}, {"bonus", check.bonus},
             {"message", message},           {"diagnostics", diagnostics_json(diagnostics, submission_root_)},
             {"views", jviews}};
+  }
+
+  // A student file that hung in its own (isolated) check hangs wherever it is called: a later
+  // check of that exercise, or one whose program calls it (asked of the worker without drawing),
+  // is not run again. A whole-program check that does not call it is graded as usual.
+  std::string calls_a_hung_file(const CheckSpec& check, const ViewInstance& view, std::array<int, 2> res) {
+    if (run_.hung_files.empty()) return {};
+    RenderJob job = make_job(check.program, check.defines, view, check.exercise, {}, res);
+    for (auto& [name, file] : job.exercise_files) {
+      if (file.confidential) continue;
+      const auto hung = run_.hung_files.find(run_.file_key(file.path));
+      if (hung == run_.hung_files.end()) continue;
+      bool called = check.exercise != "all";
+      if (!called) {
+        job.calls_only = true;
+        const RenderResult r = sub_worker_.render(job);
+        if (r.outcome == RenderOutcome::ok && r.stats.contains("exercises_called"))
+          for (const auto& f : r.stats["exercises_called"]) called = called || f.get<std::string>() == name;
+      }
+      if (called)
+        return fmt::format("not rendered: {} timed out in {} (an endless loop?), and this program calls it", name,
+                           hung->second);
+    }
+    return {};
   }
 
   // A check none of whose views is rendered (its program hung before, the budget is spent).
@@ -897,6 +930,9 @@ nlohmann::json grade_submission(const GradeOptions& options) {
                    {"gl_version", gl.value("gl_version", "")},
                    {"date", date},
                    {"seed", options.seed},
+                   // What the result depends on, so a later `report --grade-json` can tell a stale one.
+                   {"root", fs::absolute(root).lexically_normal().string()},
+                   {"inputs", content_fingerprint({options.submission, root / "labs", root / "reference"})},
                    {"options", {{"labs", graded_labs},
                                 {"seed", options.seed},
                                 {"timeout_s", options.render_timeout_s},

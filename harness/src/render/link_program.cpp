@@ -148,13 +148,14 @@ GLuint try_link(const std::vector<const Object*>& chosen, std::string& log) {
   return 0;
 }
 
+std::vector<std::string> missing_files(const std::string& log, const Lab& lab);
+
 // Linking every object failed. Link only what the glue really calls instead: start from the
 // glue objects and add the exercise objects that define each function the linker reports
 // missing. A file this draw does not call (broken, or defining a clashing function) then costs
 // nothing, as when the glue's #if leaves its #include out; one it calls is the cause, named.
 CompiledProgram link_what_is_called(const std::vector<Object>& compiled, const std::vector<Object>& failed,
                                     const std::string& full_log, const Lab& lab) {
-  static const std::regex unresolved(R"(unresolved reference to function `([A-Za-z_][A-Za-z0-9_]*)')");
   std::vector<const Object*> needed, needed_failed;
   for (const Object& o : compiled)
     if (o.source->exercise_file.empty()) needed.push_back(&o);
@@ -163,12 +164,7 @@ CompiledProgram link_what_is_called(const std::vector<Object>& compiled, const s
   bool grew = false;
   for (;;) {
     if ((result.id = try_link(needed, log))) return result;
-    std::vector<std::string> files;  // exercise files that define a missing function
-    for (std::sregex_iterator it(log.begin(), log.end(), unresolved), end; it != end; ++it)
-      for (const ExerciseSpec& exercise : lab.exercises) {
-        const auto names = function_names(exercise);
-        if (std::find(names.begin(), names.end(), (*it)[1].str()) != names.end()) files.push_back(exercise.file);
-      }
+    const std::vector<std::string> files = missing_files(log, lab);
     bool added = false;
     auto take = [&](const std::vector<Object>& objects, std::vector<const Object*>& into) {
       for (const Object& o : objects)
@@ -205,10 +201,20 @@ CompiledProgram link_what_is_called(const std::vector<Object>& compiled, const s
   return result;
 }
 
-}  // namespace
 
-CompiledProgram link_program(const ProgramSources& sources, const Lab& lab) {
-  std::vector<Object> compiled, failed;
+// The exercise files that define the functions a failed link reports missing.
+std::vector<std::string> missing_files(const std::string& log, const Lab& lab) {
+  static const std::regex unresolved(R"(unresolved reference to function `([A-Za-z_][A-Za-z0-9_]*)')");
+  std::vector<std::string> files;
+  for (std::sregex_iterator it(log.begin(), log.end(), unresolved), end; it != end; ++it)
+    for (const ExerciseSpec& exercise : lab.exercises) {
+      const auto names = function_names(exercise);
+      if (std::find(names.begin(), names.end(), (*it)[1].str()) != names.end()) files.push_back(exercise.file);
+    }
+  return files;
+}
+
+void compile_all(const ProgramSources& sources, std::vector<Object>& compiled, std::vector<Object>& failed) {
   for (const ShaderObjectSource& source : sources.objects) {
     Object object{&source, 0, {}};
     object.id = glCreateShader(source.type);
@@ -225,6 +231,39 @@ CompiledProgram link_program(const ProgramSources& sources, const Lab& lab) {
     glDeleteShader(object.id);
     failed.push_back(std::move(object));
   }
+}
+
+}  // namespace
+
+std::vector<std::string> exercises_called(const ProgramSources& sources, const Lab& lab) {
+  std::vector<Object> compiled, failed;
+  compile_all(sources, compiled, failed);
+  std::vector<const Object*> linked;
+  for (const Object& o : compiled)
+    if (o.source->exercise_file.empty()) linked.push_back(&o);
+  std::vector<std::string> called;
+  std::string log;
+  for (std::size_t round = 0; round <= lab.exercises.size(); ++round) {
+    if (GLuint program = try_link(linked, log)) {
+      glDeleteProgram(program);
+      break;
+    }
+    bool added = false;
+    for (const std::string& file : missing_files(log, lab)) {
+      if (std::find(called.begin(), called.end(), file) != called.end()) continue;
+      called.push_back(file), added = true;
+      for (const Object& o : compiled)  // a file that does not compile is called all the same
+        if (o.source->exercise_file == file) linked.push_back(&o);
+    }
+    if (!added) break;
+  }
+  for (const Object& o : compiled) glDeleteShader(o.id);
+  return called;
+}
+
+CompiledProgram link_program(const ProgramSources& sources, const Lab& lab) {
+  std::vector<Object> compiled, failed;
+  compile_all(sources, compiled, failed);
   for (const Object& o : failed)
     if (is_instructor_object(*o.source)) {
       for (const Object& c : compiled) glDeleteShader(c.id);

@@ -33,4 +33,8 @@ struct CompiledProgram {
 // does not compile, naming file:line and never quoting a confidential line.
 CompiledProgram link_program(const ProgramSources& sources, const Lab& lab);
 
+// The exercise files the program really calls (linked starting from the glue, adding the file
+// that defines each function the linker reports missing), whether or not they compile.
+std::vector<std::string> exercises_called(const ProgramSources& sources, const Lab& lab);
+
 }  // namespace shadelab

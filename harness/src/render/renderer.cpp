@@ -4,6 +4,7 @@
 #include <GL/glext.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -342,6 +343,16 @@ RenderResult Renderer::render(const RenderJob& job) {
   // Uniform values in effect: the lab's defaults, overridden by the job (check/view params).
   nlohmann::json values = lab.uniforms;
   for (auto& [k, v] : job.uniforms.items()) values[k] = v;
+
+  if (job.calls_only) {
+    std::vector<std::string> called;
+    for (auto* d : draws)
+      for (const std::string& file : exercises_called(s.sources(job, lab, *d), lab))
+        if (std::find(called.begin(), called.end(), file) == called.end()) called.push_back(file);
+    result.outcome = RenderOutcome::ok;
+    result.stats = {{"exercises_called", called}, {"total_ms", ms_since(t_start)}};
+    return result;
+  }
 
   double compile_ms = 0, textures_ms = 0;
   int generated = 0;

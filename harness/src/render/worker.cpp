@@ -77,7 +77,8 @@ nlohmann::json RenderJob::to_json() const {
           {"light", v3(light_position)},
           {"uniforms", uniforms},
           {"width", width},
-          {"height", height}};
+          {"height", height},
+          {"calls_only", calls_only}};
 }
 
 RenderJob RenderJob::from_json(const nlohmann::json& j) {
@@ -94,6 +95,7 @@ RenderJob RenderJob::from_json(const nlohmann::json& j) {
   job.uniforms = j.at("uniforms");
   job.width = j.at("width");
   job.height = j.at("height");
+  job.calls_only = j.value("calls_only", false);
   return job;
 }
 

@@ -571,6 +571,12 @@ std::string submission_page(const SubmissionResult& submission, const Submission
   page.html += fmt::format("<div class=\"sub\">submission {} · seed {}{}</div>",
                            escape_html(shown_path(json_string(grade, "submission", submission.name))),
                            escape_html(json_string(grade, "seed", "?")), back_link);
+  // How the result was made (grade JSON's `run`): a result is only comparable on the same renderer.
+  if (const json run = grade.value("run", json::object()); run.is_object() && !run.empty())
+    page.html += fmt::format("<div class=\"sub\" id=\"run\">shadelab {} · {} · {} · graded {}</div>",
+                             escape_html(json_string(run, "shadelab_version", "?")),
+                             escape_html(json_string(run, "gl_renderer", "?")),
+                             escape_html(json_string(run, "gl_version", "?")), escape_html(json_string(run, "date", "?")));
   page.html += "<div class=\"chips\">";
   const auto counts = status_counts(grade);
   for (const char* status : {"pass", "warn", "fail", "timeout", "crash", "skip"})
