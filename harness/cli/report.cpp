@@ -40,6 +40,7 @@ struct ReportArgs {
   std::size_t memory_mb = 4096;
   double budget_s = 0;  // per submission, 0 = none
   bool no_plots = false;
+  bool quiet = false;  // no progress lines (one per submission); warnings and errors still shown
   bool csv_bom = false;
   int jobs = 2;
 };
@@ -160,7 +161,7 @@ int run_report(const ReportArgs& args) {
                          "run `shadelab grade --json` again, or leave --grade-json out to grade here",
                          json_file);
     }
-    fmt::print("report: reused the grade in {} (not graded again)\n", json_file);
+    if (!args.quiet) fmt::print("report: reused the grade in {} (not graded again)\n", json_file);
   }
   // Grade `jobs` submissions at a time (each runs its own two render workers), in order of the
   // folders; one that fails to grade is reported and left out, the others still make the report.
@@ -219,8 +220,11 @@ int run_report(const ReportArgs& args) {
       try {
         graded[i] = report::grade_with_cache(options, &reused);
         std::lock_guard lock(print_mutex);
-        fmt::print("report: {} {} ({:.1f} s)\n", reused ? "reused the cached grade of" : "graded", dir.string(),
-                   std::chrono::duration<double>(Clock::now() - t0).count());
+        if (!args.quiet) {
+          fmt::print("report: {} {} ({:.1f} s)\n", reused ? "reused the cached grade of" : "graded", dir.string(),
+                     std::chrono::duration<double>(Clock::now() - t0).count());
+          std::fflush(stdout);  // piped, one line per submission as it finishes
+        }
       } catch (const InputError& e) {
         std::lock_guard lock(print_mutex);
         errors.push_back(fmt::format("{}: {}", dir.string(), e.located()));
@@ -289,6 +293,7 @@ void add_report_verb(CLI::App& app, int& exit_code) {
                   "wall-clock budget of each submission in seconds: past it, its remaining checks are timeout "
                   "(default 0 = none)");
   cmd->add_option("--jobs", args->jobs, "submissions graded at the same time (default 2)");
+  cmd->add_flag("--quiet", args->quiet, "no progress line per submission (warnings and errors are still printed)");
   cmd->add_flag("--csv-bom", args->csv_bom, "start gradebook.csv with a UTF-8 byte order mark (Excel then shows accents)");
   cmd->add_flag("--no-plots", args->no_plots, "leave the VTK plots out (no Xvfb, no shadelab-plot)");
   cmd->callback([args, &exit_code] { exit_code = run_report(*args); });

@@ -96,7 +96,16 @@ EOF
     ! grep -q 'grade: \[' "$work/stdout.txt" || fail "progress belongs on stderr"
     grade --submission "$root/reference" --quiet >/dev/null 2>"$work/quiet.txt"
     rc=$?; expect_rc 0
-    [ ! -s "$work/quiet.txt" ] || fail "--quiet must print nothing on stderr: $(cat "$work/quiet.txt")" ;;
+    [ ! -s "$work/quiet.txt" ] || fail "--quiet must print nothing on stderr: $(cat "$work/quiet.txt")"
+    # report: one line per submission as it finishes; --quiet leaves only what was written.
+    mkdir -p "$work/class/ann" "$work/class/bob"
+    cp -r "$root/reference/tiny" "$work/class/ann/" && cp -r "$root/student/tiny" "$work/class/bob/"
+    "$shadelab" report --root "$root" --cache "$cache" --class "$work/class" --no-plots -o "$work/r1" >"$work/r1.txt" 2>&1
+    rc=$?; expect_rc 0
+    [ "$(grep -c '^report: graded ' "$work/r1.txt")" = 2 ] || fail "one report line per submission: $(cat "$work/r1.txt")"
+    "$shadelab" report --root "$root" --cache "$cache" --class "$work/class" --no-plots -o "$work/r2" --quiet >"$work/r2.txt" 2>&1
+    rc=$?; expect_rc 0
+    ! grep -q '^report: graded ' "$work/r2.txt" || fail "report --quiet printed progress: $(cat "$work/r2.txt")" ;;
   no_color)
     if ! script -qc true /dev/null >/dev/null 2>&1; then echo "SKIP: script(1) cannot fake a terminal here"; exit 0; fi
     cmd="'$shadelab' grade --root '$root' --cache '$cache' --submission '$root/reference' --check colour"
