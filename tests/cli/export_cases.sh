@@ -6,13 +6,7 @@ shadelab=$1 source_dir=$2 work=$3 case=$4
 fixtures=$source_dir/tests/fixtures root=$fixtures/root xsd=$source_dir/tests/junit-10.xsd
 rm -rf "$work"; mkdir -p "$work"
 cache=$work/cache
-fail() { echo "FAIL: $*"; exit 1; }
-run() { # run CMD..., capture stdout+stderr in $out and exit code in $rc
-  out=$("$@" 2>&1); rc=$?
-  printf '%s\n' "$out"
-}
-expect_rc() { [ "$rc" -eq "$1" ] || fail "exit code $rc, expected $1"; }
-expect_text() { grep -qF -- "$1" <<<"$out" || fail "output lacks: $1"; }
+source "$(dirname "${BASH_SOURCE[0]}")/case_helpers.sh"
 
 # Validates FILE against junit-10.xsd, then checks what the schema leaves optional but CI
 # dashboards need: counts and times everywhere, one <error>/<failure> of the right type.

@@ -7,13 +7,7 @@ shadelab=$1 project=$2 work=$3 case=$4
 fixtures=$project/tests/fixtures
 root=$fixtures/root
 rm -rf "$work" && mkdir -p "$work"
-fail() { echo "FAIL: $*"; exit 1; }
-run() { # run CMD..., capture stdout+stderr in $out and exit code in $rc
-  out=$("$@" 2>&1); rc=$?
-  printf '%s\n' "$out"
-}
-expect_rc() { [ "$rc" -eq "$1" ] || fail "exit code $rc, expected $1"; }
-expect_text() { grep -qF -- "$1" <<<"$out" || fail "output lacks: $1"; }
+source "$(dirname "${BASH_SOURCE[0]}")/case_helpers.sh"
 # package ROOT [ARGS...]: writes $work/autograder.zip and unpacks it as Gradescope does, modes kept.
 package() {
   local pkg_root=$1; shift

@@ -7,14 +7,12 @@ shadelab=$1 fixtures=$2 work=$3 case=$4
 root=$fixtures/root
 rm -rf "$work"; mkdir -p "$work"
 cache=$work/cache
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/case_helpers.sh"
 run() { # run CMD..., stdout+stderr in $work/log (raw bytes) and $out, exit code in $rc
   "$@" >"$work/log" 2>&1; rc=$?
   out=$(cat "$work/log")
   printf '%s\n' "$out"
 }
-expect_rc() { [ "$rc" -eq "$1" ] || fail "exit code $rc, expected $1"; }
-expect_text() { grep -qF -- "$1" <<<"$out" || fail "output lacks: $1"; }
 no_temp_files() { ! find "$@" -name '*.tmp*' 2>/dev/null | grep -q . || fail "temp files left: $(find "$@" -name '*.tmp*')"; }
 scratch_root() { rm -rf "$work/root"; cp -r "$root" "$work/root"; }
 grade() { run "$shadelab" grade --root "${groot:-$root}" --cache "$cache" "$@"; }

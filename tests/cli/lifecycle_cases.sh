@@ -8,13 +8,7 @@ root=$fixtures/root
 rm -rf "$work"
 mkdir -p "$work"
 cache=$work/cache
-fail() { echo "FAIL: $*"; exit 1; }
-run() { # run CMD..., capture stdout+stderr in $out and exit code in $rc
-  out=$("$@" 2>&1); rc=$?
-  printf '%s\n' "$out"
-}
-expect_rc() { [ "$rc" -eq "$1" ] || fail "exit code $rc, expected $1"; }
-json_get() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$@"; }
+source "$(dirname "${BASH_SOURCE[0]}")/case_helpers.sh"
 
 # A worker that outlives a failed test must not spin on: kill whatever we recorded.
 workers=""

@@ -4,8 +4,7 @@
 # Usage: linking_cases.sh SHADELAB PROJECT_ROOT WORKDIR CASE
 set -uo pipefail
 shadelab=$1 project=$2 work=$3 case=$4
-fail() { echo "FAIL: $*"; exit 1; }
-json_get() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$@"; }
+source "$(dirname "${BASH_SOURCE[0]}")/case_helpers.sh"
 check_points() { # JSON CHECK -> "points/max"
   json_get "$1" "[f\"{c['points']}/{c['max_points']}\" for l in d['labs'] for c in l['checks'] if c['name'] == '$2'][0]"
 }

@@ -8,7 +8,7 @@
 # Usage: reference_secrecy.sh SHADELAB PROJECT_ROOT WORKDIR
 set -uo pipefail
 shadelab=$1 project=$2 work=$3
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/case_helpers.sh"
 rm -rf "$work" && mkdir -p "$work"
 root=$work/root sub=$work/sub out=$work/out
 mkdir -p "$root" "$sub/parallax" "$sub/bidon" "$out"

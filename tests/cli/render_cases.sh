@@ -2,7 +2,7 @@
 # Renders of the bundled labs that must agree with each other. Usage: render_cases.sh SHADELAB PROJECT_ROOT WORKDIR CASE
 set -uo pipefail
 shadelab=$1 project=$2 work=$3 case=$4
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/case_helpers.sh"
 rm -rf "$work" && mkdir -p "$work"
 render() { "$shadelab" render caillou --root "$project" --reference --cache "$work/cache" --view below \
              --define TECHNIQUE=3 --define PLAIN_ALBEDO=1 "$@" > "$work/log.txt" 2>&1 || { cat "$work/log.txt"; fail "render $*"; }; }
