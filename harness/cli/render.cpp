@@ -82,9 +82,15 @@ void add_render_verb(CLI::App& app, int& exit_code) {
       throw InputError(fmt::format("lab {} has no view '{}' (views:{})", a->lab, view_name, known), lab.toml_file);
     }
     const ViewSpec& v = vit->second;
+    std::string program = !a->program.empty() ? a->program : first ? first->program : "main";
+    if (!lab.glue_uniforms.count(program))
+      throw InputError(fmt::format("lab {} has no program '{}' (no [[draws]] has program = \"{}\")", a->lab, program,
+                                   program),
+                       lab.toml_file);
     nlohmann::json uniforms = v.params;
     for (auto& s : a->sets) {
       auto [k, val] = parse_assignment(s, "--set");
+      check_uniform_name(lab, k, program, fmt::format("--set {}", s));  // a typo would render the default
       uniforms[k] = val;
     }
     nlohmann::json defines = first && a->defines.empty() ? first->defines : nlohmann::json::object();
@@ -92,7 +98,6 @@ void add_render_verb(CLI::App& app, int& exit_code) {
       auto [k, val] = parse_assignment(s, "--define");
       defines[k] = val;
     }
-    std::string program = !a->program.empty() ? a->program : first ? first->program : "main";
     std::array<int, 2> res = a->size.size() == 2 ? std::array<int, 2>{a->size[0], a->size[1]} : lab.resolution;
     fs::path submission_dir = fs::absolute(fs::path(a->submission) / a->lab);
     if (!a->reference && !fs::is_directory(submission_dir))

@@ -5,6 +5,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -114,6 +115,8 @@ struct ShowcaseSpec {
 };
 
 // A sweep of one axis (polar angle or a uniform) for the report's plots.
+// The axes that move the camera rather than set a uniform: {"polar_deg"}.
+const std::vector<std::string>& sweep_view_axes();
 struct SweepSpec {
   std::string name, title, program, view, axis, metric = "rmse", compare = "image", y_label;
   std::vector<double> values;
@@ -143,14 +146,26 @@ struct Lab {
   std::vector<CheckSpec> checks;
   std::vector<ShowcaseSpec> showcases;
   std::vector<SweepSpec> sweeps;
+  // Program → the value uniforms its glue declares (its draws' shaders, the lab files they
+  // include, the shared declarations); samplers and the uniforms the harness sets are left out.
+  std::map<std::string, std::set<std::string>> glue_uniforms;
 
   const ExerciseSpec* find_exercise(const std::string& name) const;
   const VariantSpec* find_variant(const std::string& name) const;
 };
 
 // Parses and validates `lab_dir`/lab.toml. Throws InputError with file, line and key for
-// syntax errors, unknown keys, wrong types, and references to undefined meshes/views/exercises.
+// syntax errors, unknown keys, wrong types, references to undefined meshes/views/exercises, and
+// uniform names that nothing declares.
 Lab load_lab(const std::filesystem::path& lab_dir);
+
+// The uniforms a check, view, step, sweep or `--set` may give a value to in `program` (empty: in
+// any program): [uniforms], what the glue declares, and u_time; sorted.
+std::vector<std::string> settable_uniforms(const Lab& lab, const std::string& program = {});
+// Throws InputError (exit 2) when `name` is not settable there, naming `origin` (e.g. "--set"),
+// the nearest valid name and the fix.
+void check_uniform_name(const Lab& lab, const std::string& name, const std::string& program,
+                        const std::string& origin);
 // Labs under `labs_dir`, sorted by name (folders holding a lab.toml).
 std::vector<std::string> list_labs(const std::filesystem::path& labs_dir);
 

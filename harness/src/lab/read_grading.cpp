@@ -1,0 +1,117 @@
+// Readers of what is graded: [[exercises]], [[variants]], [[checks]] (with their thresholds).
+#include <fmt/format.h>
+
+#include "lab/readers.hpp"
+
+namespace shadelab::lab_detail {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> exercise_names(const Lab& lab) {
+  std::vector<std::string> out;
+  for (auto& e : lab.exercises) out.push_back(e.name);
+  return out;
+}
+
+Thresholds read_thresholds(TableReader& parent, const std::string& key) {
+  Thresholds out;
+  const toml::table* t = parent.table(key);
+  if (!t) return out;
+  TableReader r(*t, parent.file(), key);
+  auto opt = [&](const char* name, std::optional<double>& slot) {
+    if (r.node(name)) slot = r.num(name, 0.0);
+  };
+  opt("ssim_min", out.ssim_min);
+  opt("psnr_min", out.psnr_min);
+  opt("rmse_max", out.rmse_max);
+  opt("max_abs_max", out.max_abs_max);
+  opt("flip_mean_max", out.flip_mean_max);
+  opt("over_tolerance_max", out.over_tolerance_max);
+  opt("neighbourhood_max", out.neighbourhood_max);
+  out.tolerance = r.num("tolerance", out.tolerance);
+  out.nan_max = r.num("nan_max", out.nan_max);
+  r.finish();
+  return out;
+}
+
+// params = [{}, { height_scale = 0.12 }]: uniform sets of the check's program.
+std::vector<nlohmann::json> read_param_sets(TableReader& r, const Lab& lab, const std::string& program) {
+  const toml::array* arr = r.inline_tables("params", "[{}, { height_scale = 0.1 }]");
+  if (!arr) return {nlohmann::json::object()};
+  std::vector<nlohmann::json> sets;
+  for (auto&& e : *arr) {
+    sets.push_back(to_json(e));
+    check_scalar_json(r, "params", sets.back());
+    check_uniform_keys(lab, r, "params", *e.as_table(), program);
+  }
+  if (sets.empty()) sets.push_back(nlohmann::json::object());
+  return sets;
+}
+
+}  // namespace
+
+void read_exercises(TableReader& top, Lab& lab) {
+  for_each_array_table(top, "exercises", [&](TableReader& r) {
+    ExerciseSpec e;
+    e.name = r.str("name", {}, true);
+    e.file = r.str("file", {}, true);
+    if (fs::path(e.file).has_parent_path())
+      r.fail("file", "must be a bare file name (the exercise files sit in the submission's lab folder)");
+    e.title = r.str("title", e.name);
+    e.signature = r.str("signature", {}, true);
+    if (e.signature.find_first_of("{}#\n") != std::string::npos || e.signature.find('(') == std::string::npos)
+      r.fail("signature", "must be one or more function prototypes separated by `;`, e.g. \"vec3 f(vec2 uv)\"");
+    if (lab.find_exercise(e.name)) r.fail("name", fmt::format("exercise '{}' is defined twice", e.name));
+    lab.exercises.push_back(e);
+  });
+}
+
+void read_variants(TableReader& top, Lab& lab) {
+  for_each_array_table(top, "variants", [&](TableReader& r) {
+    VariantSpec v;
+    v.name = r.str("name", {}, true);
+    v.exercise = r.str("exercise", {}, true);
+    if (!lab.find_exercise(v.exercise))
+      r.fail("exercise",
+             fmt::format("no exercise named '{}'{}", v.exercise, did_you_mean(v.exercise, exercise_names(lab))));
+    v.file = lab_path(r, lab.dir, "file", true);
+    if (lab.find_variant(v.name)) r.fail("name", fmt::format("variant '{}' is defined twice", v.name));
+    lab.variants.push_back(v);
+  });
+}
+
+void read_checks(TableReader& top, Lab& lab) {
+  for_each_array_table(top, "checks", [&](TableReader& r) {
+    CheckSpec c;
+    c.name = r.str("name", {}, true);
+    c.exercise = r.str("exercise", {}, true);
+    if (c.exercise != "all" && !lab.find_exercise(c.exercise))
+      r.fail("exercise", fmt::format("no exercise named '{}'{} (or use \"all\")", c.exercise,
+                                     did_you_mean(c.exercise, exercise_names(lab))));
+    c.program = r.str("program", "main");
+    check_program(lab, r, "program", c.program);
+    c.defines = r.json_table("defines");
+    c.views = r.strings("views");
+    for (auto& v : c.views) check_view(lab, r, "views", v);
+    c.random_views = r.integer("random_views", 0, 0, 1000);
+    if (c.random_views > 0 && !lab.random_views) r.fail("random_views", "needs a [random_views] table");
+    if (c.views.empty() && c.random_views == 0) r.fail("views", "a check needs at least one view");
+    c.params = read_param_sets(r, lab, c.program);
+    if (r.node("resolution")) c.resolution = read_resolution(r, lab.resolution);
+    c.compare = r.str("compare", "image");
+    if (c.compare != "image" && c.compare != "values") r.fail("compare", "use image or values");
+    c.points = r.num("points", 1.0);
+    if (c.points < 0) r.fail("points", "must be >= 0 (a check cannot take points away)");
+    c.bonus = r.boolean("bonus", false);
+    c.hint = r.str("hint");
+    c.require = read_thresholds(r, "require");
+    c.expect = read_thresholds(r, "expect");
+    if (c.require.empty()) r.fail("require", "a check needs at least one threshold (e.g. ssim_min)");
+    for (auto& other : lab.checks)
+      if (other.name == c.name) r.fail("name", fmt::format("check '{}' is defined twice", c.name));
+    lab.checks.push_back(c);
+  });
+}
+
+}  // namespace shadelab::lab_detail
