@@ -63,3 +63,8 @@ add_cli_cases(cli.class class_scale_cases.sh fixtures ${CLASS_SCALE_CASES})
 # class gradebook as CSV; compare's idiff-like exit codes (0 pass, 1 warn, 2 fail, 4 bad input).
 set(EXPORT_CASES junit_pass_fail junit_timeout junit_crash gradescope gradebook compare_exit_codes)
 add_cli_cases(cli.export export_cases.sh project ${EXPORT_CASES})
+
+# Uniform names (issue 7): a misspelt one on the command line or in lab.toml is exit 2 with the
+# file, the line and the nearest valid name; the bundled labs still load.
+add_cli_cases(cli.uniforms uniform_cases.sh project set_typo sweep_axis_typo check_params_typo random_params_typo
+              step_params_typo real_labs_load)

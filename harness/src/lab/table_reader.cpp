@@ -93,6 +93,15 @@ int TableReader::line(const std::string& key) const {
 }
 
 void TableReader::fail(const std::string& key, const std::string& what) const {
+  // "'require' is required" when the table has `requires`: the misspelt key is the real news.
+  if (!table_.get(key))
+    for (auto&& [present, node] : table_) {
+      std::string k(present.str());
+      if (!known_.count(k) && nearest_name(k, {key}) == key)
+        throw InputError(fmt::format("unknown key '{}' in {}, not used by shadelab: did you mean '{}'? ('{}' {})", k,
+                                     where_, key, key, what),
+                         file_, line_of(node));
+    }
   throw InputError(fmt::format("'{}' in {}: {}", key, where_, what), file_, line(key));
 }
 
