@@ -2,9 +2,9 @@
 #include <fmt/format.h>
 
 #include "shadelab/error.hpp"
-#include "shadelab/grade.hpp"
 #include "shadelab/image.hpp"
 #include "shadelab/text.hpp"
+#include "shadelab/views.hpp"
 #include "options.hpp"
 #include "verbs.hpp"
 
@@ -75,17 +75,10 @@ void add_render_verb(CLI::App& app, int& exit_code) {
     const CheckSpec* first = lab.checks.empty() ? nullptr : &lab.checks.front();
     std::string view_name = !a->view.empty() ? a->view : first && !first->views.empty() ? first->views.front() : "";
     if (view_name.empty() && !lab.views.empty()) view_name = lab.views.begin()->first;
-    auto vit = lab.views.find(view_name);
-    if (vit == lab.views.end()) {
-      std::string known;
-      for (auto& [n, _] : lab.views) known += " " + n;
-      throw InputError(fmt::format("lab {} has no view '{}' (views:{})", a->lab, view_name, known), lab.toml_file);
-    }
-    const ViewSpec& v = vit->second;
-    nlohmann::json uniforms = v.params;
+    ViewInstance view = view_instance(lab, view_name);
     for (auto& s : a->sets) {
       auto [k, val] = parse_assignment(s, "--set");
-      uniforms[k] = val;
+      view.uniforms[k] = val;
     }
     nlohmann::json defines = first && a->defines.empty() ? first->defines : nlohmann::json::object();
     for (auto& s : a->defines) {
@@ -98,8 +91,7 @@ void add_render_verb(CLI::App& app, int& exit_code) {
     if (!a->reference && !fs::is_directory(submission_dir))
       throw InputError("no such submission folder (pass --submission DIR holding one folder per lab, or --reference)",
                        submission_dir);
-    RenderJob job = make_render_job(lab, root / "reference" / a->lab, submission_dir, program, defines,
-                                    {v.eye, v.target, v.up, v.fov_deg}, v.light.value_or(lab.light_position), uniforms,
+    RenderJob job = make_render_job(lab, root / "reference" / a->lab, submission_dir, program, defines, view,
                                     a->reference ? "" : a->exercise, a->variants, res);
     WorkerOptions wo;
     wo.root = root;

@@ -171,11 +171,7 @@ int run_report(const ReportArgs& args) {
   std::vector<fs::path> submission_dirs;
   std::vector<std::string> names;
   std::map<std::string, std::pair<std::string, fs::path>> taken;  // key -> (name, folder)
-  auto key = [](const std::string& n) {
-    std::string k;
-    for (char c : n) k += std::isalnum(static_cast<unsigned char>(c)) ? char(std::tolower(c)) : '-';
-    return k;
-  };
+  auto key = [](const std::string& n) { return collision_key(n); };
   for (const auto& member : members) {
     const fs::path& dir = member.dir;
     std::string name = member.name.empty() ? dir.filename().string() : member.name;

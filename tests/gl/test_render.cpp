@@ -8,9 +8,9 @@
 
 #include "../common/expect.hpp"
 #include "shadelab/error.hpp"
-#include "shadelab/grade.hpp"
 #include "shadelab/metrics.hpp"
 #include "shadelab/render.hpp"
+#include "shadelab/views.hpp"
 
 namespace fs = std::filesystem;
 using namespace shadelab;
@@ -26,10 +26,9 @@ int main(int argc, char** argv) {
   fs::path root = fixtures / "root";
   Lab lab = load_lab(root / "labs" / "tiny");
   Renderer renderer(root, cache, fs::current_path());
-  const ViewSpec& side = lab.views.at("side");
+  const ViewInstance side = view_instance(lab, "side");
   auto job_for = [&](const fs::path& submission) {
-    return make_render_job(lab, root / "reference" / "tiny", submission / "tiny", "main", {},
-                           {side.eye, side.target, side.up, side.fov_deg}, lab.light_position, {}, "all", {}, {64, 48});
+    return make_render_job(lab, root / "reference" / "tiny", submission / "tiny", "main", {}, side, "all", {}, {64, 48});
   };
 
   // Bit-identical twice, and identical to a fresh renderer (no state leaks between renders).

@@ -1,4 +1,6 @@
-// Grading: checks × views × parameter sets → verdicts, points, scores; showcases and sweeps for the report.
+// Grading: checks × views × parameter sets → verdicts, points, scores; showcases and sweeps for
+// the report. The pieces: views.hpp (what is rendered), verdict.hpp (how a view and a check are
+// judged), study.hpp (reference renders, showcases, sweeps), results.hpp (the typed result).
 #pragma once
 #include <cstdint>
 #include <filesystem>
@@ -10,15 +12,12 @@
 
 #include "shadelab/lab.hpp"
 #include "shadelab/render.hpp"
+#include "shadelab/results.hpp"
+#include "shadelab/study.hpp"
+#include "shadelab/util.hpp"
+#include "shadelab/views.hpp"
 
 namespace shadelab {
-
-// piglit-style ordered status scale; `skip` sorts apart (it never makes a check worse).
-enum class Status { pass, warn, fail, timeout, crash, skip };
-// "pass", "warn", ... as written in JSON.
-const char* to_string(Status status);
-// The worse of two statuses (pass < warn < fail < timeout < crash; skip is neutral).
-Status worse(Status a, Status b);
 
 // Where a grade stands, for a progress line: sent as each check starts and as it ends.
 struct GradeProgress {
@@ -54,29 +53,8 @@ std::size_t worker_memory_floor_mb();
 
 // Runs every check of the selected labs; never throws for a student's mistake (those are
 // verdicts); throws InputError for bad input (lab.toml, paths) and InternalError for harness bugs.
-// The result follows the schema "shadelab.grade/1" (see README): submission, score, max_score,
-// labs[{lab, title, score, max_score, checks[{name, exercise, status, points, max_points, bonus,
-// message, diagnostics[], views[{name, status, message, metrics{}, images{submission,
-// reference, heatmap}}]}], showcases[{name, title, steps[{label, image}]}], sweeps[{name, title,
-// x_label, y_label, series[{name, x[], y[]}]}]}]. Image paths are relative to image_dir.
-nlohmann::json grade_submission(const GradeOptions& options);
-
-// The render job for `program` at a camera: exercise `exercise_from_submission` ("all", one
-// exercise name, or "" for none) from `submission_dir`, every other exercise from `reference_dir`,
-// `variants` (lab [[variants]] names) replacing their exercise's file.
-RenderJob make_render_job(const Lab& lab, const std::filesystem::path& reference_dir,
-                          const std::filesystem::path& submission_dir, const std::string& program,
-                          const nlohmann::json& defines, const Camera& camera, const glm::vec3& light,
-                          const nlohmann::json& uniforms, const std::string& exercise_from_submission,
-                          const std::vector<std::string>& variants, std::array<int, 2> resolution);
-
-// Hash of the names and contents of every file under `folders`: what a cached result depends on.
-std::string content_fingerprint(const std::vector<std::filesystem::path>& folders);
-
-// Writes `value` to `path` atomically (temp file in the same folder + rename).
-void write_json_atomically(const std::filesystem::path& path, const nlohmann::json& value);
-// Writes `text` to `path` atomically (temp file in the same folder + rename).
-void write_text_atomically(const std::filesystem::path& path, const std::string& text);
+// Image paths in the result are relative to options.image_dir.
+GradeResult grade_submission(const GradeOptions& options);
 
 // A grade result as CSV: one row per check (submission, lab, check, exercise, status, points, max_points,
 // bonus, message); `utf8_bom` starts it with a UTF-8 byte order mark (Excel then reads accents right).

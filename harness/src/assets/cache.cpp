@@ -15,6 +15,7 @@
 #include "assets/textures_internal.hpp"
 #include "shadelab/error.hpp"
 #include "shadelab/lifecycle.hpp"
+#include "shadelab/util.hpp"
 
 namespace shadelab {
 
@@ -29,14 +30,7 @@ struct CacheHeader {
   std::uint32_t width, height, channels, layer, srgb, request_bytes;
 };
 
-std::uint64_t fnv1a64(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
+std::uint64_t fnv1a64(const std::string& text) { return fnv1a(text, kFnv1aStandardBasis); }
 
 // Reads one cached layer into `texels` (already sized); false when missing, truncated or not ours.
 bool read_cached_layer(const std::filesystem::path& file, const std::string& request_text, const CacheHeader& expected,

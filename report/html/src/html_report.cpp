@@ -149,7 +149,7 @@ std::string status_class(const std::string& status) {
 }
 
 std::string badge(const std::string& status) {
-  return fmt::format("<span class=\"badge {}\">{}</span>", status_class(status), escape_html(status));
+  return fmt::format("<span class=\"badge {}\">{}</span>", status_class(status), escape_markup(status));
 }
 
 // A FLIP heat map with each channel rounded to 16 levels: its low-error noise made it the page's
@@ -182,7 +182,7 @@ public:
     std::string bytes;
     if (path.empty() || !(role == "heatmap" ? read_posterized(path, bytes) : read_file(path, bytes))) {
       html += fmt::format("<div class=\"missing\">{}</div>",
-                          escape_html(path.empty() ? "not rendered" : "missing: " + path.filename().string()));
+                          escape_markup(path.empty() ? "not rendered" : "missing: " + path.filename().string()));
       return;
     }
     int width = 0, height = 0;
@@ -199,9 +199,9 @@ public:
     auto [seen, first] = embedded_.emplace(key, fmt::format("img{}", embedded_.size()));
     if (first)
       html += fmt::format("<img id=\"{}\" alt=\"{}\"{} src=\"data:image/png;base64,{}\">", seen->second,
-                          escape_html(alt), attributes, base64(bytes));
+                          escape_markup(alt), attributes, base64(bytes));
     else
-      html += fmt::format("<img alt=\"{}\"{} data-same=\"{}\">", escape_html(alt), attributes, seen->second);
+      html += fmt::format("<img alt=\"{}\"{} data-same=\"{}\">", escape_markup(alt), attributes, seen->second);
     ++images;
   }
 
@@ -240,7 +240,7 @@ std::string excerpt_html(const json& diagnostic) {
     int n = first;
     for (const auto& l : lines) {
       std::string text = fmt::format("<span class=\"ln\">{:>4} |</span> {}", n,
-                                     escape_html(l.is_string() ? l.get<std::string>() : std::string()));
+                                     escape_markup(l.is_string() ? l.get<std::string>() : std::string()));
       out += n == line ? "<span class=\"hit\">" + text + "</span>\n" : text + "\n";
       ++n;
     }
@@ -249,7 +249,7 @@ std::string excerpt_html(const json& diagnostic) {
   const std::string source_line = json_string(diagnostic, "source_line");
   if (!source_line.empty())
     out += fmt::format("<span class=\"hit\"><span class=\"ln\">{:>4} |</span> {}</span>\n",
-                       line > 0 ? std::to_string(line) : std::string("?"), escape_html(source_line));
+                       line > 0 ? std::to_string(line) : std::string("?"), escape_markup(source_line));
   return out;
 }
 
@@ -258,15 +258,15 @@ void write_diagnostics(Page& page, const SubmissionResult& submission, const jso
   for (const auto& d : diagnostics) {
     page.html += "<pre class=\"diag\">";
     if (d.is_string()) {
-      page.html += escape_html(d.get<std::string>());
+      page.html += escape_markup(d.get<std::string>());
     } else {
       const std::string file = json_string(d, "file");
       const int line = int(json_number(d, "line", 0));
       std::string location = file.empty() ? std::string() : file + (line > 0 ? ":" + std::to_string(line) : "");
       page.html += fmt::format("<span class=\"loc\">{}</span>{}<span class=\"err\">{}</span>: {}\n",
-                               escape_html(location), location.empty() ? "" : ": ",
-                               escape_html(json_string(d, "severity", "error")),
-                               escape_html(json_string(d, "message")));
+                               escape_markup(location), location.empty() ? "" : ": ",
+                               escape_markup(json_string(d, "severity", "error")),
+                               escape_markup(json_string(d, "message")));
       page.html += excerpt_html(d);
     }
     page.html += "</pre>";
@@ -291,7 +291,7 @@ void write_metrics(Page& page, const json& metrics) {
       double x = v.get<double>();
       text = (key == "psnr" && x >= 998) ? "∞" : format_number(x, key == "psnr" ? 2 : 4);
     } else text = v.is_string() ? v.get<std::string>() : v.dump();
-    page.html += fmt::format("<tr><td>{}</td><td>{}</td></tr>", escape_html(label), escape_html(text));
+    page.html += fmt::format("<tr><td>{}</td><td>{}</td></tr>", escape_markup(label), escape_markup(text));
     shown.insert(key);
   };
   for (const auto& [key, label] : known)
@@ -314,11 +314,11 @@ void write_view(Page& page, const SubmissionResult& submission, const json& view
     page.html += fmt::format("<figcaption>{}</figcaption></figure>", label);
   }
   page.html += "</div><div>";
-  page.html += fmt::format("<h4>{} {}</h4>", badge(status), escape_html(json_string(view, "name")));
+  page.html += fmt::format("<h4>{} {}</h4>", badge(status), escape_markup(json_string(view, "name")));
   if (images.contains("submission") && images.contains("reference"))
     page.html += "<button type=\"button\" class=\"compare-button\">compare submission / reference</button>";
   const std::string message = json_string(view, "message");
-  if (!message.empty()) page.html += fmt::format("<div class=\"vmsg\">{}</div>", escape_html(message));
+  if (!message.empty()) page.html += fmt::format("<div class=\"vmsg\">{}</div>", escape_markup(message));
   write_metrics(page, view.value("metrics", json::object()));
   page.html += "</div></div>";
 }
@@ -329,11 +329,11 @@ void write_view_table(Page& page, const json& views) {
   static const std::vector<std::pair<std::string, std::string>> columns = {
       {"flip_mean", "FLIP"}, {"ssim", "SSIM"}, {"psnr", "PSNR"}, {"max_abs", "max |Δ|"}, {"nan", "NaN"}};
   page.html += "<table class=\"metrics views\"><tr><th>view</th><th>status</th>";
-  for (const auto& [key, label] : columns) page.html += fmt::format("<th>{}</th>", escape_html(label));
+  for (const auto& [key, label] : columns) page.html += fmt::format("<th>{}</th>", escape_markup(label));
   page.html += "</tr>";
   for (const auto& view : views) {
     const json metrics = view.value("metrics", json::object());
-    page.html += fmt::format("<tr><td>{}</td><td>{}</td>", escape_html(json_string(view, "name")),
+    page.html += fmt::format("<tr><td>{}</td><td>{}</td>", escape_markup(json_string(view, "name")),
                              badge(json_string(view, "status", "skip")));
     for (const auto& [key, label] : columns) {
       std::string text = "–";
@@ -342,7 +342,7 @@ void write_view_table(Page& page, const json& views) {
         text = (key == "psnr" && x >= 998) ? "∞" : metrics[key].is_number_integer() ? std::to_string(metrics[key].get<long long>())
                                                                                    : format_number(x, key == "psnr" ? 2 : 4);
       }
-      page.html += fmt::format("<td>{}</td>", escape_html(text));
+      page.html += fmt::format("<td>{}</td>", escape_markup(text));
     }
     page.html += "</tr>";
   }
@@ -364,12 +364,12 @@ void write_check(Page& page, const SubmissionResult& submission, const json& lab
                            "<span class=\"name\">{}</span><span class=\"exercise\">{}</span>{}"
                            "<span class=\"pts\">{} / {}</span></div>",
                            status_class(status), check_id(lab, check), badge(status),
-                           escape_html(json_string(check, "name")), escape_html(json_string(check, "exercise")),
+                           escape_markup(json_string(check, "name")), escape_markup(json_string(check, "exercise")),
                            check.value("bonus", false) ? "<span class=\"tag\">bonus</span>" : "",
                            format_number(json_number(check, "points")),
                            format_number(json_number(check, "max_points")));
   const std::string message = json_string(check, "message");
-  if (!message.empty()) page.html += fmt::format("<p class=\"message\">{}</p>", escape_html(message));
+  if (!message.empty()) page.html += fmt::format("<p class=\"message\">{}</p>", escape_markup(message));
   write_diagnostics(page, submission, check.value("diagnostics", json::array()));
   const json views = check.value("views", json::array());
   if (!views.empty()) {
@@ -401,7 +401,7 @@ void write_plots(Page& page, const std::vector<PlotRef>& plots, const std::strin
       page.image(plot.png, plot.caption);
     } else {
       page.html += "<div class=\"missing\">plot not drawn (see the note at the top)</div>";
-      page.html += fmt::format("<figcaption>{}</figcaption>", escape_html(plot.caption));
+      page.html += fmt::format("<figcaption>{}</figcaption>", escape_markup(plot.caption));
     }
     page.html += "</figure>";
   }
@@ -411,7 +411,7 @@ void write_plots(Page& page, const std::vector<PlotRef>& plots, const std::strin
 void write_notes(Page& page, const std::vector<std::string>& notes) {
   if (notes.empty()) return;
   page.html += "<div class=\"notes\" id=\"notes\">";
-  for (const auto& note : notes) page.html += "<p>" + escape_html(note) + "</p>";
+  for (const auto& note : notes) page.html += "<p>" + escape_markup(note) + "</p>";
   page.html += "</div>";
 }
 
@@ -425,7 +425,7 @@ std::string page_start(const std::string& title) {
   return fmt::format("<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\">"
                      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
                      "<title>{}</title><style>{}</style>{}</head><body>",
-                     escape_html(title), page_css, decode_probe_script);
+                     escape_markup(title), page_css, decode_probe_script);
 }
 
 // Runs at the end of the body, so repeated images get their src before the load event. Click on
@@ -479,7 +479,7 @@ const char* page_script = R"JS(<script>
 
 std::string page_end(const Context& context) {
   return fmt::format("<footer>shadelab report · generated {}</footer></main>{}</body></html>\n",
-                     escape_html(context.generated_at), page_script);
+                     escape_markup(context.generated_at), page_script);
 }
 
 std::map<std::string, int> status_counts(const json& grade) {
@@ -567,16 +567,16 @@ std::string submission_page(const SubmissionResult& submission, const Submission
   const double score = json_number(grade, "score"), max_score = json_number(grade, "max_score");
   page.html = page_start("shadelab — " + submission.name);
   page.html += "<header class=\"top\"><div class=\"inner\"><div>";
-  page.html += fmt::format("<h1>shadelab report — {}</h1>", escape_html(submission.name));
+  page.html += fmt::format("<h1>shadelab report — {}</h1>", escape_markup(submission.name));
   page.html += fmt::format("<div class=\"sub\">submission {} · seed {}{}</div>",
-                           escape_html(shown_path(json_string(grade, "submission", submission.name))),
-                           escape_html(json_string(grade, "seed", "?")), back_link);
+                           escape_markup(shown_path(json_string(grade, "submission", submission.name))),
+                           escape_markup(json_string(grade, "seed", "?")), back_link);
   // How the result was made (grade JSON's `run`): a result is only comparable on the same renderer.
   if (const json run = grade.value("run", json::object()); run.is_object() && !run.empty())
     page.html += fmt::format("<div class=\"sub\" id=\"run\">shadelab {} · {} · {} · graded {}</div>",
-                             escape_html(json_string(run, "shadelab_version", "?")),
-                             escape_html(json_string(run, "gl_renderer", "?")),
-                             escape_html(json_string(run, "gl_version", "?")), escape_html(json_string(run, "date", "?")));
+                             escape_markup(json_string(run, "shadelab_version", "?")),
+                             escape_markup(json_string(run, "gl_renderer", "?")),
+                             escape_markup(json_string(run, "gl_version", "?")), escape_markup(json_string(run, "date", "?")));
   page.html += "<div class=\"chips\">";
   const auto counts = status_counts(grade);
   for (const char* status : {"pass", "warn", "fail", "timeout", "crash", "skip"})
@@ -598,9 +598,9 @@ std::string submission_page(const SubmissionResult& submission, const Submission
       if (message.size() > 110) message = message.substr(0, 107) + "…";
       page.html += fmt::format("<tr><td>{}</td><td><a href=\"#{}\">{}</a></td><td>{}</td><td>{}</td>"
                                "<td class=\"num\">{} / {}</td></tr>",
-                               escape_html(json_string(lab, "lab")), check_id(lab, check),
-                               escape_html(json_string(check, "name")), badge(json_string(check, "status", "skip")),
-                               escape_html(message), format_number(json_number(check, "points")),
+                               escape_markup(json_string(lab, "lab")), check_id(lab, check),
+                               escape_markup(json_string(check, "name")), badge(json_string(check, "status", "skip")),
+                               escape_markup(message), format_number(json_number(check, "points")),
                                format_number(json_number(check, "max_points")));
     }
   page.html += "</table></section>";
@@ -609,7 +609,7 @@ std::string submission_page(const SubmissionResult& submission, const Submission
     const std::string lab_name = json_string(lab, "lab");
     page.html += fmt::format("<section class=\"lab\" id=\"{}\"><h2>{} <span class=\"exercise\">{}</span>"
                              "<span class=\"pts\">{} / {}</span></h2>",
-                             lab_id(lab), escape_html(json_string(lab, "title", lab_name)), escape_html(lab_name),
+                             lab_id(lab), escape_markup(json_string(lab, "title", lab_name)), escape_markup(lab_name),
                              format_number(json_number(lab, "score")), format_number(json_number(lab, "max_score")));
     const json showcases = lab.value("showcases", json::array());
     if (!showcases.empty()) {
@@ -619,7 +619,7 @@ std::string submission_page(const SubmissionResult& submission, const Submission
         page.html += fmt::format("<div class=\"card\" id=\"showcase-{}-{}\"><div class=\"check-head\">"
                                  "<span class=\"name\">{}</span></div><div class=\"progression dark\">",
                                  slug(lab_name), slug(json_string(showcase, "name")),
-                                 escape_html(json_string(showcase, "title", json_string(showcase, "name"))));
+                                 escape_markup(json_string(showcase, "title", json_string(showcase, "name"))));
         // Every step on one row when it fits the page (1060 px less the arrows), else wrap.
         const json steps = showcase.value("steps", json::array());
         const int count = std::max<int>(1, int(steps.size()));
@@ -630,7 +630,7 @@ std::string submission_page(const SubmissionResult& submission, const Submission
           first = false;
           page.html += fmt::format("<figure style=\"width:{}px\">", step_width);  // long labels wrap
           page.image(image_path(submission, step.value("image", json())), json_string(step, "label"), step_width);
-          page.html += fmt::format("<figcaption>{}</figcaption></figure>", escape_html(json_string(step, "label")));
+          page.html += fmt::format("<figcaption>{}</figcaption></figure>", escape_markup(json_string(step, "label")));
         }
         page.html += "</div></div>";
       }
@@ -784,8 +784,8 @@ std::string class_page(const std::vector<SubmissionResult>& submissions, const s
                "<th rowspan=\"2\" class=\"name\" data-col=\"0\" data-key=\"name\">submission</th>";
   for (const auto& lab : lab_order) {
     int span = int(std::count_if(columns.begin(), columns.end(), [&](const auto& c) { return c.first == lab; }));
-    page.html += fmt::format("<th colspan=\"{}\" class=\"lab\" title=\"{}\"><span>{}</span></th>", span, escape_html(lab),
-                             escape_html(lab_titles[lab]));
+    page.html += fmt::format("<th colspan=\"{}\" class=\"lab\" title=\"{}\"><span>{}</span></th>", span, escape_markup(lab),
+                             escape_markup(lab_titles[lab]));
   }
   page.html += fmt::format("<th rowspan=\"2\" class=\"num total\" id=\"total-head\" data-col=\"{}\" "
                            "data-key=\"total\">total</th></tr><tr>",
@@ -794,15 +794,15 @@ std::string class_page(const std::vector<SubmissionResult>& submissions, const s
   for (std::size_t c = 0; c < columns.size(); ++c) {
     const auto& [lab, check] = columns[c];
     page.html += fmt::format("<th class=\"check{}\" data-col=\"{}\" data-key=\"{}-{}\" title=\"{}/{}\">{}</th>",
-                             lab != previous_lab ? " first" : "", c + 1, slug(lab), slug(check), escape_html(lab),
-                             escape_html(check), escape_html(check));
+                             lab != previous_lab ? " first" : "", c + 1, slug(lab), slug(check), escape_markup(lab),
+                             escape_markup(check), escape_markup(check));
     previous_lab = lab;
   }
   page.html += "</tr></thead><tbody>";
   for (std::size_t i = 0; i < submissions.size(); ++i) {
     const auto& s = submissions[i];
-    page.html += fmt::format("<tr><td class=\"name\" data-v=\"{}\"><a href=\"{}\">{}</a></td>", escape_html(s.name),
-                             escape_html(page_names[i]), escape_html(s.name));
+    page.html += fmt::format("<tr><td class=\"name\" data-v=\"{}\"><a href=\"{}\">{}</a></td>", escape_markup(s.name),
+                             escape_markup(page_names[i]), escape_markup(s.name));
     previous_lab.clear();
     for (const auto& [lab, check_name] : columns) {
       const std::string first = lab != previous_lab ? " first" : "";
@@ -817,9 +817,9 @@ std::string class_page(const std::vector<SubmissionResult>& submissions, const s
       const double points = json_number(*check, "points");
       const std::string shown = verdict.empty()
           ? format_number(points)
-          : fmt::format("<span class=\"badge {}\">{}</span>", status_class(status), escape_html(verdict));
+          : fmt::format("<span class=\"badge {}\">{}</span>", status_class(status), escape_markup(verdict));
       page.html += fmt::format("<td class=\"cell {}{}\" data-v=\"{}\" title=\"{}\">{}</td>", status_class(status), first,
-                               format_number(points, 4), escape_html(status + ": " + json_string(*check, "message")),
+                               format_number(points, 4), escape_markup(status + ": " + json_string(*check, "message")),
                                shown);
     }
     page.html += fmt::format("<td class=\"num total\" data-v=\"{}\"><b>{}</b> / {}</td></tr>",

@@ -14,8 +14,6 @@
 
 namespace shadelab::report {
 
-std::string escape_html(std::string_view text) { return escape_markup(text); }
-
 std::string base64(std::string_view bytes) {
   static constexpr char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
@@ -39,24 +37,6 @@ std::string base64(std::string_view bytes) {
   return out;
 }
 
-std::string slug(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
-    out += keep ? c : '-';
-  }
-  return out.empty() ? std::string("x") : out;
-}
-
-std::uint64_t fnv1a(std::string_view bytes) {
-  std::uint64_t hash = 1469598103934665603ull;
-  for (char c : bytes) {
-    hash ^= std::uint8_t(c);
-    hash *= 1099511628211ull;
-  }
-  return hash;
-}
-
 bool read_file(const std::filesystem::path& path, std::string& bytes) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
@@ -64,12 +44,6 @@ bool read_file(const std::filesystem::path& path, std::string& bytes) {
   buffer << in.rdbuf();
   bytes = std::move(buffer).str();
   return true;
-}
-
-// The grader's writer: a pid-named temp file that a failure or a SIGTERM removes and that a
-// later run sweeps when the writer was killed outright.
-void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
-  shadelab::write_text_atomically(path, text);
 }
 
 bool png_size(const std::string& bytes, int& width, int& height) {

@@ -57,9 +57,11 @@ struct GradeCacheOptions {
   std::filesystem::path data_dir;              // results go to data_dir/<name>/grade.json + images
   std::string name;                            // empty: the submission folder's name
 };
-// Reuses data_dir/<name>/grade.json when it is newer than every file of the submission, labs/
-// and reference/ and was made with the same seed and labs; otherwise runs grade_submission with
-// showcases and sweeps on and saves the result atomically. `reused` tells which happened.
+// Reuses data_dir/<name>/grade.json when its key (data_dir/<name>/cache.json) matches: the same
+// content of the submission, labs/ and reference/ (a fingerprint of every file, not dates),
+// seed, labs, limits and budget, and the grader was not rebuilt since. Otherwise runs
+// grade_submission with showcases and sweeps on, into a fresh folder swapped in whole.
+// `reused` tells which happened.
 SubmissionResult grade_with_cache(const GradeCacheOptions& options, bool* reused = nullptr);
 
 }  // namespace shadelab::report

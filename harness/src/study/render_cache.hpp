@@ -1,20 +1,12 @@
 // On-disk cache of reference renders, keyed by the content of every file they depend on.
 #pragma once
-#include <cstdint>
 #include <filesystem>
-#include <string_view>
 #include <string>
 #include <vector>
 
 #include "shadelab/image.hpp"
 
 namespace shadelab {
-
-// FNV-1a 64: cache keys and seeds need stability and spread, not cryptographic strength.
-inline std::uint64_t fnv1a(std::string_view text, std::uint64_t h = 1469598103934665603ull) {
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
 
 class RenderCache {
 public:

@@ -1,4 +1,4 @@
-#include "grade/cache.hpp"
+#include "study/render_cache.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -12,6 +12,8 @@
 #include <thread>
 
 #include "shadelab/lifecycle.hpp"
+#include "shadelab/study.hpp"
+#include "shadelab/util.hpp"
 
 namespace shadelab {
 namespace fs = std::filesystem;
@@ -21,6 +23,8 @@ constexpr std::uint32_t kMagic = 0x53484c31;  // "SHL1"
 // Bump when the renderer's output changes for the same inputs.
 constexpr const char* kRendererVersion = "renderer-2";
 }  // namespace
+
+std::string content_fingerprint(const std::vector<fs::path>& folders) { return RenderCache({}).fingerprint(folders); }
 
 std::string RenderCache::fingerprint(const std::vector<fs::path>& folders) const {
   std::uint64_t h = fnv1a(kRendererVersion);

@@ -1,0 +1,275 @@
+// One check: render every view of the submission and the reference side by side, judge each
+// view, sum the check up. A hung program costs one timeout per grade, not one per check.
+#include "grade/check_grader.hpp"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <future>
+
+#include "shadelab/error.hpp"
+#include "shadelab/image.hpp"
+#include "shadelab/text.hpp"
+#include "shadelab/util.hpp"
+#include "shadelab/verdict.hpp"
+
+namespace shadelab::grading {
+namespace fs = std::filesystem;
+
+namespace {
+
+// True when every pixel holds the clear colour: the reference drew nothing in this view.
+bool draws_nothing(const Image& image, const glm::vec4& clear) {
+  if (image.channels != 4 || image.pixels.empty()) return false;
+  for (std::size_t i = 0; i < image.pixels.size(); i += 4)
+    if (image.pixels[i] != clear.r || image.pixels[i + 1] != clear.g || image.pixels[i + 2] != clear.b ||
+        image.pixels[i + 3] != clear.a)
+      return false;
+  return true;
+}
+
+ViewResult unrendered_view(const std::string& name, Status status, const std::string& message) {
+  ViewResult v;
+  v.name = name;
+  v.status = status;
+  v.message = message;
+  return v;
+}
+
+class CheckRun {
+public:
+  CheckRun(LabContext& c, const CheckSpec& check)
+      : c_(c),
+        check_(check),
+        res_(check.resolution.value_or(c.lab.resolution)),
+        views_(expand_views(c.lab, check, c.options.seed)) {
+    if (views_.empty()) throw InternalError(fmt::format("check {} of lab {} has no view", check.name, c.lab.name));
+  }
+
+  CheckResult run() {
+    // A hung program costs one timeout per grade: a check whose program already timed out, or
+    // one past the submission's budget, is `timeout` without rendering anything.
+    const std::string hang_key = c_.run.hang_key(submission_job(views_[0]));
+    if (c_.run.budget_exhausted()) return not_rendered(c_.run.budget_message());
+    if (auto it = c_.run.hung.find(hang_key); it != c_.run.hung.end())
+      return not_rendered(
+          fmt::format("not rendered: the same program, with the same files, timed out in {} (an "
+                      "endless loop?)",
+                      it->second));
+    if (std::string why = calls_a_hung_file(); !why.empty()) return not_rendered(why);
+    // The reference renders run on the reference worker in a second thread while the submission
+    // renders here: two processes on two cores. A compile error is the same on every view, so
+    // the submission stops at the first one; a timeout would repeat on every view, so it stops there too.
+    std::atomic<std::size_t> views_needed{views_.size()};  // the reference stops at the submission's last
+    auto reference_future = std::async(std::launch::async, [&] {
+      std::vector<RenderResult> out;
+      for (std::size_t i = 0; i < views_.size() && i < views_needed; ++i)
+        out.push_back(c_.reference.render(c_.reference.job(check_.program, check_.defines, views_[i], {}, res_)));
+      return out;
+    });
+    std::vector<RenderResult> submissions;
+    std::string unrendered_reason;  // why the views after the submission's last were not rendered
+    for (const ViewInstance& view : views_) {
+      if (c_.run.budget_exhausted()) {
+        unrendered_reason = c_.run.budget_message();
+        break;
+      }
+      RenderJob job = submission_job(view);
+      submissions.push_back(timed_render(c_.submission_worker, job, c_.stats));
+      RenderOutcome o = submissions.back().outcome;
+      if (o == RenderOutcome::compile_error || o == RenderOutcome::input_error) break;
+      if (o == RenderOutcome::timeout) {
+        const std::string where = fmt::format("check {}, view {}", check_.name, view.name);
+        c_.run.hung.emplace(hang_key, where);
+        // In an isolated check the one student file is the one that hangs.
+        for (auto& [name, file] : job.exercise_files)
+          if (!file.confidential && check_.exercise != "all")
+            c_.run.hung_files.emplace(c_.run.file_key(file.path), where);
+        unrendered_reason = fmt::format("not rendered: view {} timed out, and the same program would again", view.name);
+        c_.submission_worker.prestart();  // the killed worker's successor starts while the reference finishes
+        break;
+      }
+    }
+    views_needed = submissions.size();
+    std::vector<RenderResult> references = reference_future.get();
+
+    CheckResult result = header();
+    std::vector<Diagnostic> diagnostics;
+    for (std::size_t vi = 0; vi < submissions.size(); ++vi) {
+      const RenderResult& sub = submissions[vi];
+      ViewResult v = judge(views_[vi], references[vi], sub, diagnostics);
+      result.views.push_back(v);
+      // A compile error is the same on every view: the views not rendered share its verdict.
+      if (sub.outcome == RenderOutcome::compile_error || sub.outcome == RenderOutcome::input_error) {
+        for (std::size_t i = result.views.size(); i < views_.size(); ++i)
+          result.views.push_back(unrendered_view(views_[i].name, v.status, v.message));
+        break;
+      }
+    }
+    // Stopped at a timeout or at the budget.
+    for (std::size_t i = result.views.size(); i < views_.size(); ++i)
+      result.views.push_back(unrendered_view(views_[i].name, Status::timeout, unrendered_reason));
+    CheckVerdict verdict = summarize(check_, result.views);
+    result.status = verdict.status;
+    result.points = verdict.points;
+    result.message = verdict.message;
+    result.diagnostics = check_diagnostics(diagnostics, c_.submission_root);
+    return result;
+  }
+
+private:
+  RenderJob submission_job(const ViewInstance& view) const {
+    return make_render_job(c_.lab, c_.reference_dir, c_.submission_dir, check_.program, check_.defines, view,
+                           check_.exercise, {}, res_);
+  }
+
+  CheckResult header() const {
+    CheckResult r;
+    r.name = check_.name;
+    r.exercise = check_.exercise;
+    r.max_points = check_.points;
+    r.bonus = check_.bonus;
+    return r;
+  }
+
+  // One view's verdict; the first failed render's diagnostics go to `diagnostics`.
+  ViewResult judge(const ViewInstance& view, const RenderResult& ref, const RenderResult& sub,
+                   std::vector<Diagnostic>& diagnostics) {
+    const Lab& lab = c_.lab;
+    if (ref.outcome != RenderOutcome::ok)
+      throw_reference_failure(ref, fmt::format("lab {} check {} view {}", lab.name, check_.name, view.name));
+    // Such a view grades nothing: a template that draws nothing too would earn its points.
+    if (draws_nothing(ref.image, lab.clear_color))
+      throw InputError(fmt::format("the reference draws nothing in view '{}' of check {} (every pixel is the "
+                                   "clear colour): aim the view at the mesh, or drop it from the check",
+                                   view.name, check_.name),
+                       lab.toml_file, view.line);
+    ViewResult v;
+    v.name = view.name;
+    if (sub.outcome != RenderOutcome::ok) {
+      v.status = status_of(sub.outcome);
+      v.message = printable(sub.message);
+      // The worker answers an allocation that failed under its memory limit with what() of
+      // std::bad_alloc: the student's shader ran out of memory, a crash like a killed worker.
+      if (sub.outcome == RenderOutcome::internal_error && sub.message.find("bad_alloc") != std::string::npos) {
+        v.status = Status::crash;
+        v.message = fmt::format("the render ran out of memory (std::bad_alloc; the memory limit is {} MB)",
+                                c_.options.worker_memory_mb);
+      }
+      if (diagnostics.empty()) diagnostics = sub.diagnostics;
+      return v;
+    }
+    const fs::path& image_dir = c_.options.image_dir;
+    Image heat;
+    auto t_metrics = Clock::now();
+    Evaluation e = evaluate(check_, ref.image, sub.image, !image_dir.empty(), image_dir.empty() ? nullptr : &heat);
+    RenderStats cost;
+    cost.metrics_ms = std::chrono::duration<double, std::milli>(Clock::now() - t_metrics).count();
+    c_.stats.add(cost);
+    v.status = e.status;
+    v.message = e.reason;
+    v.metrics = e.metrics;
+    if (!image_dir.empty()) {
+      fs::path dir = fs::path(file_slug(lab.name)) / file_slug(check_.name);
+      std::string stem = file_slug(view.name);
+      ViewImages images{(dir / (stem + "_submission.png")).string(), (dir / (stem + "_reference.png")).string(),
+                        (dir / (stem + "_heatmap.png")).string()};
+      save(images.submission, display(sub.image));
+      save(images.reference, display(ref.image));
+      save(images.heatmap, heat);
+      v.images = images;
+    }
+    return v;
+  }
+
+  void save(const fs::path& rel, const Image& img) {
+    if (!img.empty()) write_image(c_.options.image_dir / rel, img);
+  }
+
+  Image display(const Image& img) const {
+    return check_.compare == "values" ? take_channels(img, 3) : take_channels(encode_srgb8(img), 3);
+  }
+
+  // A student file that hung in its own (isolated) check hangs wherever it is called: a later
+  // check of that exercise, or one whose program calls it (asked of the worker without drawing),
+  // is not run again. A whole-program check that does not call it is graded as usual.
+  std::string calls_a_hung_file() {
+    if (c_.run.hung_files.empty()) return {};
+    RenderJob job = submission_job(views_[0]);
+    for (auto& [name, file] : job.exercise_files) {
+      if (file.confidential) continue;
+      const auto hung = c_.run.hung_files.find(c_.run.file_key(file.path));
+      if (hung == c_.run.hung_files.end()) continue;
+      bool called = check_.exercise != "all";
+      if (!called) {
+        job.calls_only = true;
+        const RenderResult r = c_.submission_worker.render(job);
+        if (r.outcome == RenderOutcome::ok && r.stats.contains("exercises_called"))
+          for (const auto& f : r.stats["exercises_called"]) called = called || f.get<std::string>() == name;
+      }
+      if (called)
+        return fmt::format("not rendered: {} timed out in {} (an endless loop?), and this program calls it", name,
+                           hung->second);
+    }
+    return {};
+  }
+
+  // A check none of whose views is rendered (its program hung before, the budget is spent).
+  CheckResult not_rendered(const std::string& why) const {
+    CheckResult r = header();
+    r.status = Status::timeout;
+    for (auto& v : views_) r.views.push_back(unrendered_view(v.name, Status::timeout, why));
+    r.message = fmt::format("{}/{} views fail — {}", views_.size(), views_.size(), why);
+    return r;
+  }
+
+  LabContext& c_;
+  const CheckSpec& check_;
+  std::array<int, 2> res_;
+  std::vector<ViewInstance> views_;
+};
+
+}  // namespace
+
+CheckResult grade_check(LabContext& c, const CheckSpec& check) {
+  const RenderStats before = c.stats.snapshot();
+  auto t_check = Clock::now();
+  CheckResult result = CheckRun(c, check).run();
+  // What this check cost: textures are generated once per worker, by the first check that samples them.
+  result.stats = c.stats.snapshot() - before;
+  result.stats.wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - t_check).count();
+  return result;
+}
+
+CheckResult refused_check(const CheckSpec& check, const std::string& message) {
+  CheckResult r;
+  r.name = check.name;
+  r.exercise = check.exercise;
+  r.status = Status::fail;
+  r.max_points = check.points;
+  r.bonus = check.bonus;
+  r.message = message;
+  return r;
+}
+
+std::vector<CheckDiagnostic> check_diagnostics(const std::vector<Diagnostic>& ds, const fs::path& submission_root) {
+  std::vector<CheckDiagnostic> out;
+  // A student's bytes (ESC, form feed, invalid UTF-8) are made printable here, at the source, so
+  // the JSON and everything derived from it (table, exports, report) carry no raw control bytes.
+  for (Diagnostic d : ds) {
+    CheckDiagnostic cd;
+    if (!d.file.empty() && !d.instructor_code) {
+      // Display paths start at the grader's working folder (the workers' display_base).
+      fs::path file = fs::absolute(fs::path(d.file)).lexically_normal();
+      fs::path rel = file.lexically_relative(submission_root);
+      if (!rel.empty() && *rel.begin() != "..") cd.submission_path = printable(rel.string());
+    }
+    for (std::string* text : {&d.file, &d.severity, &d.message, &d.source_line}) *text = printable(*text);
+    for (std::string& line : d.excerpt) line = printable(line);
+    cd.diagnostic = d;
+    out.push_back(std::move(cd));
+  }
+  return out;
+}
+
+}  // namespace shadelab::grading

@@ -1,0 +1,95 @@
+// One lab of one submission.
+#include "grade/lab_grader.hpp"
+
+#include <fmt/format.h>
+#include <fnmatch.h>
+
+#include <algorithm>
+
+#include "grade/check_grader.hpp"
+
+namespace shadelab::grading {
+namespace fs = std::filesystem;
+
+namespace {
+
+// A submission's exercise file that is a symbolic link loop cannot be read: a verdict on that
+// file, said plainly (the include resolver would only find "no such file").
+std::string link_loop(const Lab& lab, const fs::path& submission_dir, const CheckSpec& check) {
+  for (auto& e : lab.exercises) {
+    if (check.exercise != "all" && check.exercise != e.name) continue;
+    std::error_code ec;
+    (void)fs::status(submission_dir / e.file, ec);
+    if (ec == std::errc::too_many_symbolic_link_levels)
+      return fmt::format("{} is a link loop (a symbolic link that leads back to itself): replace it with the file",
+                         (submission_dir / e.file).string());
+  }
+  return {};
+}
+
+}  // namespace
+
+bool selected(const GradeOptions& o, const CheckSpec& check) {
+  auto any = [](const std::vector<std::string>& globs, const std::string& name) {
+    if (globs.empty()) return true;
+    for (auto& g : globs)
+      if (::fnmatch(g.c_str(), name.c_str(), 0) == 0) return true;
+    return false;
+  };
+  return any(o.check_globs, check.name) && any(o.exercise_globs, check.exercise);
+}
+
+LabResult grade_lab(const GradeOptions& options, const Lab& lab, const fs::path& root, const fs::path& cache_dir,
+                    RenderWorker& reference_worker, RenderWorker& submission_worker, SubmissionRun& run) {
+  const auto t_lab = Clock::now();
+  const fs::path reference_dir = fs::weakly_canonical(root / "reference" / lab.name);
+  // Not canonical: a lab folder that is a symlink (to reference/, say) must stay what it
+  // claims to be, so that the include resolver's canonical checks see where it really points.
+  const fs::path submission_dir = fs::absolute(options.submission / lab.name).lexically_normal();
+  SharedRenderStats stats;
+  ReferenceRenders reference(lab, reference_dir, cache_dir, reference_worker, stats);
+  LabContext context{options,
+                     lab,
+                     reference_dir,
+                     submission_dir,
+                     fs::absolute(options.submission).lexically_normal(),
+                     reference,
+                     submission_worker,
+                     run,
+                     stats};
+
+  LabResult out;
+  out.lab = lab.name;
+  out.title = lab.title;
+  bool have_folder = fs::is_directory(submission_dir);
+  std::string refusal = have_folder
+                            ? ""
+                            : fmt::format("no folder '{}': copy student/{} from the course files and fill it in",
+                                          submission_dir.string(), lab.name);
+  // The lab folder must really sit in the submission: a link to reference/ (or elsewhere) is refused.
+  std::error_code ec;
+  fs::path real_lab = fs::weakly_canonical(submission_dir, ec), real_sub = fs::weakly_canonical(options.submission, ec);
+  auto [sub_end, lab_pos] = std::mismatch(real_sub.begin(), real_sub.end(), real_lab.begin(), real_lab.end());
+  if (have_folder && sub_end != real_sub.end())
+    refusal =
+        fmt::format("'{}' is a link to {}: submit the files themselves", submission_dir.string(), real_lab.string());
+  for (const CheckSpec& check : lab.checks) {
+    if (!selected(options, check)) continue;
+    run.report(lab.name, check.name, false);
+    std::string why = refusal.empty() ? link_loop(lab, submission_dir, check) : refusal;
+    CheckResult c = why.empty() ? grade_check(context, check) : refused_check(check, why);
+    run.report(lab.name, check.name, true, c.status);
+    out.score += c.points;
+    if (!check.bonus) out.max_score += check.points;
+    out.checks.push_back(std::move(c));
+  }
+  if (options.showcases)
+    for (auto& s : lab.showcases) out.showcases.push_back(run_showcase(reference, s, options.image_dir));
+  if (options.sweeps)
+    for (auto& s : lab.sweeps) out.sweeps.push_back(run_sweep(reference, s));
+  out.stats = stats.snapshot();
+  out.stats.wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - t_lab).count();
+  return out;
+}
+
+}  // namespace shadelab::grading
