@@ -28,6 +28,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(Threads REQUIRED)
+# Google Highway (libhwy-dev): SIMD with run-time dispatch for the metrics' filter kernels.
+find_package(HWY REQUIRED)
 
 enable_testing()
 add_subdirectory(harness)

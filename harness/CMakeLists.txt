@@ -8,6 +8,7 @@ target_compile_definitions(shadelab_core PUBLIC GL_GLEXT_PROTOTYPES
   SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SHADELAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(shadelab_core PUBLIC glm::glm OpenImageIO::OpenImageIO fmt::fmt
   nlohmann_json::nlohmann_json PkgConfig::TOMLPP PkgConfig::OSMESA Threads::Threads)
+target_link_libraries(shadelab_core PRIVATE hwy::hwy)
 
 # Zip writing for `shadelab gradescope` (libzip-dev).
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
