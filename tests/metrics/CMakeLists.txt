@@ -31,9 +31,12 @@ add_test(NAME metrics_ssim_vs_skimage
                  ${CMAKE_CURRENT_SOURCE_DIR}/skimage_ssim.py ${CMAKE_CURRENT_BINARY_DIR}/ssim_pairs)
 set_tests_properties(metrics_ssim_vs_skimage PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 
-# Timing of every metric on the shared pair (median of 5); a benchmark, so not a test.
+# Timing of every metric on the shared pair (median and fastest of 9, and scikit-image's SSIM in
+# the same run); a benchmark, so not a test.
 add_executable(metrics_timing metrics_timing.cpp)
 target_link_libraries(metrics_timing PRIVATE shadelab_core)
+target_compile_definitions(metrics_timing PRIVATE SHADELAB_TIMING_PYTHON="${SHADELAB_METRICS_PYTHON}"
+                           SHADELAB_SKIMAGE_TIMING_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/skimage_ssim_timing.py")
 
 if(TARGET shadelab)
   set(_compare_check ${SHADELAB_METRICS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_compare_cli.py)
