@@ -16,6 +16,13 @@ option(SHADELAB_BUILD_TESTS "Build and register the tests (tests/)" ON)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# GL entry points for every platform (OSMesa, EGL, the GLFW window); epoxy's EGL is libEGL (GLVND).
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+if(SHADELAB_WITH_GLFW)
+  pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+  # Debian's libimgui-dev is a static library with the GLFW and OpenGL 3 backends inside.
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+endif()
 find_package(glm REQUIRED)
 find_package(OpenImageIO REQUIRED)
 # Debian 12's OpenImageIO config lists /usr/include/opencv4 even when OpenCV's headers are not
@@ -30,8 +37,10 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(Threads REQUIRED)
 
 enable_testing()
-add_subdirectory(harness)
-add_subdirectory(report)
+# Libraries first, executables last: each folder only links what the folders before it built.
+add_subdirectory(harness)   # shadelab_core (GL-free), shadelab_gl, shadelab_viewer
+add_subdirectory(report)    # shadelab_report (on shadelab_core), shadelab-plot (VTK)
+add_subdirectory(cli)       # the shadelab executable
 if(SHADELAB_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -22,6 +22,3 @@ target_compile_options(shadelab-plot PRIVATE -Wall -Wextra)
 vtk_module_autoinit(TARGETS shadelab-plot MODULES ${VTK_LIBRARIES})
 # report/html/ looks for the tool at this fixed place in the build tree.
 set_target_properties(shadelab-plot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/report/plot)
-if(TARGET shadelab)
-  add_dependencies(shadelab shadelab-plot)   # `cmake --build --target shadelab` brings the plots along
-endif()

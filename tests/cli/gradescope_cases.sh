@@ -42,7 +42,7 @@ case $case in
     [ "$(ls -A "$work")" = "$(printf 'autograder\nautograder.zip')" ] || fail "left beside the zip: $(ls -A "$work")"
     s=$ag/source
     for f in setup.sh run_autograder CMakeLists.txt CMakePresets.json .ci/packages.txt harness/CMakeLists.txt \
-             harness/cli/gradescope.cpp report/CMakeLists.txt labs/tiny/lab.toml reference/tiny/colour.glsl \
+             cli/gradescope.cpp cli/CMakeLists.txt report/CMakeLists.txt labs/tiny/lab.toml reference/tiny/colour.glsl \
              student/tiny/colour.glsl autograder/exercises.tsv; do
       [ -f "$s/$f" ] || fail "the zip lacks $f"
     done

@@ -10,7 +10,7 @@
 #include "shadelab/error.hpp"
 #include "shadelab/grade.hpp"
 #include "shadelab/metrics.hpp"
-#include "shadelab/render.hpp"
+#include "shadelab/renderer.hpp"
 
 namespace fs = std::filesystem;
 using namespace shadelab;
@@ -19,13 +19,15 @@ using shadelab::test::failures;
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    fmt::print("usage: test_render FIXTURES CACHE\n");
+    fmt::print("usage: test_render FIXTURES CACHE [BACKEND]\n");
     return 2;
   }
   fs::path fixtures = argv[1], cache = argv[2];
+  std::unique_ptr<GLPlatform> platform = create_offscreen_platform(argc > 3 ? argv[3] : "osmesa");
+  fmt::print("{}\n", platform->description());
   fs::path root = fixtures / "root";
   Lab lab = load_lab(root / "labs" / "tiny");
-  Renderer renderer(root, cache, fs::current_path());
+  Renderer renderer(*platform, root, cache, fs::current_path());
   const ViewSpec& side = lab.views.at("side");
   auto job_for = [&](const fs::path& submission) {
     return make_render_job(lab, root / "reference" / "tiny", submission / "tiny", "main", {},
@@ -49,7 +51,7 @@ int main(int argc, char** argv) {
   EXPECT(red > 10 && std::abs(blue / red - 0.25) < 1e-3, "tint ratio {}", blue / red);
 
   // The template samples no texture: nothing is generated for it.
-  Renderer fresh(root, cache / "fresh", fs::current_path());
+  Renderer fresh(*platform, root, cache / "fresh", fs::current_path());
   RenderResult t = fresh.render(job_for(root / "student"));
   EXPECT(t.outcome == RenderOutcome::ok && t.stats["textures_generated"].get<int>() == 0, "{}", t.stats.dump());
 

@@ -5,7 +5,7 @@ set(SHADER_SOURCE_TESTS
   shader_source_gl_test.cpp)
 create_test_sourcelist(shader_source_test_driver shader_source_tests.cpp ${SHADER_SOURCE_TESTS})
 add_executable(shader_source_tests ${shader_source_test_driver})
-target_link_libraries(shader_source_tests PRIVATE shadelab_core)
+target_link_libraries(shader_source_tests PRIVATE shadelab_gl PkgConfig::EPOXY)
 target_compile_options(shader_source_tests PRIVATE -Wall -Wextra)
 
 add_test(NAME shader_source.resolver COMMAND shader_source_tests shader_source_resolver_test)

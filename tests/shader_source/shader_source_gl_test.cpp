@@ -1,9 +1,11 @@
-// Compiles assembled shaders with Mesa (OSMesa, core profile 3.3) to check that our #line framing
+// Compiles assembled shaders with Mesa (the OSMesa platform, core profile 3.3) to check that our #line framing
 // means to the real driver what we think it means, and that its messages map back correctly.
 #include "shadelab/shader_source.hpp"
 #include "test_support.hpp"
 
-#include <GL/osmesa.h>
+#include <epoxy/gl.h>
+
+#include "shadelab/gl_platform.hpp"
 
 #include <algorithm>
 #include <vector>
@@ -155,22 +157,8 @@ void run_checks() {
 }  // namespace
 
 int shader_source_gl_test(int, char*[]) {
-  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
-                            OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                            OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
-  OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
-  if (!context) {
-    std::cerr << "OSMesaCreateContextAttribs failed: no core-profile 3.3 context\n";
-    return 1;
-  }
-  std::vector<unsigned char> pixels(4 * 4 * 4);
-  if (!OSMesaMakeCurrent(context, pixels.data(), GL_UNSIGNED_BYTE, 4, 4)) {
-    std::cerr << "OSMesaMakeCurrent failed\n";
-    OSMesaDestroyContext(context);
-    return 1;
-  }
+  std::unique_ptr<GLPlatform> platform = create_offscreen_platform("osmesa");
   std::cout << "GL_VERSION " << reinterpret_cast<const char*>(glGetString(GL_VERSION)) << "\n";
   run_checks();
-  OSMesaDestroyContext(context);
   return report("shader_source_gl_test");
 }

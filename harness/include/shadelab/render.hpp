@@ -1,5 +1,5 @@
-// Rendering a lab program into an RGBA32F image, in-process (Renderer) or in an isolated
-// worker process with a wall-clock and memory limit (RenderWorker).
+// Render jobs and results as plain data, and the worker process that renders them with a
+// wall-clock and memory limit (RenderWorker). GL-free: the renderer itself is renderer.hpp.
 #pragma once
 #include <chrono>
 #include <filesystem>
@@ -66,20 +66,6 @@ struct RenderResult {
   nlohmann::json stats = nlohmann::json::object();  // compile_ms, textures_ms, draw_ms, textures_generated, ...
 };
 
-// Renders in this process, with a GL context of its own; caches programs, meshes, textures and
-// framebuffers across calls. Not for untrusted shaders outside a worker (an endless loop hangs).
-class Renderer {
-public:
-  // `root` holds labs/; `cache_dir` holds generated textures; `display_base` is where message paths start.
-  Renderer(std::filesystem::path root, std::filesystem::path cache_dir, std::filesystem::path display_base);
-  ~Renderer();
-  RenderResult render(const RenderJob& job);
-
-private:
-  struct State;
-  std::unique_ptr<State> state_;
-};
-
 // Limits and paths of a worker process.
 struct WorkerOptions {
   std::filesystem::path executable;   // the shadelab binary (runs `shadelab __worker`); empty = /proc/self/exe
@@ -87,6 +73,7 @@ struct WorkerOptions {
   double timeout_s = 10.0;
   std::size_t memory_mb = 4096;
   std::string role;                   // "reference" or "submission": messages, SHADELAB_WORKER_ROLE
+  std::string backend = "osmesa";     // the worker's GL platform (offscreen_backends())
 };
 
 // Renders in a child process that is started once and reused; a render that exceeds the time
@@ -105,7 +92,7 @@ public:
   int starts() const { return starts_; }
   // Wall time spent starting worker processes (exec, dynamic linking, GL context), in ms.
   double start_ms() const { return start_ms_; }
-  // {gl_renderer, gl_version} as the worker's GL context reports them (waits for a started
+  // {backend, gl_renderer, gl_version} as the worker's GL context reports them (waits for a started
   // worker to be ready, starts one if none ran); empty when no worker could start.
   nlohmann::json gl_info();
 
@@ -121,9 +108,5 @@ private:
   std::chrono::steady_clock::time_point start_time_;
   nlohmann::json gl_info_ = nlohmann::json::object();
 };
-
-// The child side: reads jobs from `in_fd`, writes results to `out_fd` until EOF. Returns the exit code.
-int run_render_worker(int in_fd, int out_fd, const std::filesystem::path& root,
-                      const std::filesystem::path& cache_dir, const std::filesystem::path& display_base);
 
 }  // namespace shadelab

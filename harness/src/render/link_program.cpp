@@ -1,8 +1,7 @@
 // link_program: shader objects -> one GL program, with honest messages.
 #include "render/link_program.hpp"
 
-#include <GL/gl.h>
-#include <GL/glext.h>
+#include <epoxy/gl.h>
 #include <fmt/format.h>
 
 #include <algorithm>

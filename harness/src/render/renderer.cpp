@@ -1,7 +1,6 @@
-// The in-process renderer: lab program → RGBA32F image. Everything expensive (programs,
+// The in-process renderer: lab program → RGBA32F image, in the GL context it is given. Everything expensive (programs,
 // meshes, textures, framebuffers) is cached for the next render of the same worker.
-#include <GL/gl.h>
-#include <GL/glext.h>
+#include <epoxy/gl.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -13,10 +12,10 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "shadelab/assets.hpp"
-#include "shadelab/context.hpp"
+#include "shadelab/gl_platform.hpp"
 #include "shadelab/error.hpp"
 #include "shadelab/lab.hpp"
-#include "shadelab/render.hpp"
+#include "shadelab/renderer.hpp"
 #include "render/link_program.hpp"
 
 namespace shadelab {
@@ -75,7 +74,7 @@ GLenum pixel_format(int channels) {
 
 struct Renderer::State {
   fs::path root, cache_dir, display_base;
-  std::unique_ptr<GLContext> context;
+  GLPlatform* platform = nullptr;
   std::map<std::string, Lab> labs;
   std::map<std::string, CompiledProgram> programs;   // key: assembled sources
   std::map<std::string, GpuMesh> meshes;             // key: lab/mesh
@@ -273,13 +272,34 @@ struct Renderer::State {
   }
 };
 
-Renderer::Renderer(fs::path root, fs::path cache_dir, fs::path display_base) : state_(std::make_unique<State>()) {
+Renderer::Renderer(GLPlatform& platform, fs::path root, fs::path cache_dir, fs::path display_base)
+    : state_(std::make_unique<State>()) {
+  state_->platform = &platform;
   state_->root = std::move(root);
   state_->cache_dir = std::move(cache_dir);
   state_->display_base = std::move(display_base);
-  state_->context = create_offscreen_context();
 }
-Renderer::~Renderer() = default;
+Renderer::~Renderer() {
+  // The GL objects go with the context; a window platform may outlive us, so free ours now.
+  State& s = *state_;
+  s.platform->make_current();
+  for (auto& [key, p] : s.programs)
+    if (p.id) glDeleteProgram(p.id);
+  for (auto& [key, m] : s.meshes) {
+    glDeleteVertexArrays(1, &m.vao);
+    glDeleteBuffers(1, &m.vbo);
+    glDeleteBuffers(1, &m.ebo);
+  }
+  for (auto& [key, t] : s.textures) glDeleteTextures(1, &t.id);
+  if (s.fbo) {
+    glDeleteFramebuffers(1, &s.fbo);
+    glDeleteTextures(1, &s.color);
+    glDeleteRenderbuffers(1, &s.depth);
+  }
+}
+unsigned Renderer::color_texture() const { return state_->color; }
+unsigned Renderer::framebuffer() const { return state_->fbo; }
+GLPlatform& Renderer::platform() const { return *state_->platform; }
 
 namespace {
 
@@ -330,8 +350,26 @@ bool is_sampler(GLenum type) {
 }  // namespace
 
 RenderResult Renderer::render(const RenderJob& job) {
+  RenderResult result = draw(job);
+  if (result.outcome != RenderOutcome::ok || job.calls_only) return result;
+  auto t0 = Clock::now();
+  result.image = Image(job.width, job.height, 4);
+  std::vector<float> raw(result.image.pixels.size());
+  glBindFramebuffer(GL_FRAMEBUFFER, state_->fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, job.width, job.height, GL_RGBA, GL_FLOAT, raw.data());
+  std::size_t row = std::size_t(job.width) * 4;
+  for (int y = 0; y < job.height; ++y)  // GL's first row is the bottom one
+    std::copy_n(&raw[std::size_t(job.height - 1 - y) * row], row, &result.image.pixels[std::size_t(y) * row]);
+  GLenum err = glGetError();
+  if (err != GL_NO_ERROR) throw InternalError(fmt::format("GL error 0x{:x} while reading back {}", err, job.lab));
+  result.stats["total_ms"] = result.stats.value("total_ms", 0.0) + ms_since(t0);
+  return result;
+}
+
+RenderResult Renderer::draw(const RenderJob& job) {
   State& s = *state_;
-  s.context->make_current();
+  s.platform->make_current();
   RenderResult result;
   auto t_start = Clock::now();
   const Lab& lab = s.lab(job.lab);
@@ -490,14 +528,9 @@ RenderResult Renderer::render(const RenderJob& job) {
   }
   glFinish();
   double draw_ms = ms_since(t_draw) - textures_ms;
+  glBindVertexArray(0);
+  glUseProgram(0);
 
-  result.image = Image(job.width, job.height, 4);
-  std::vector<float> raw(result.image.pixels.size());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, job.width, job.height, GL_RGBA, GL_FLOAT, raw.data());
-  std::size_t row = std::size_t(job.width) * 4;
-  for (int y = 0; y < job.height; ++y)  // GL's first row is the bottom one
-    std::copy_n(&raw[std::size_t(job.height - 1 - y) * row], row, &result.image.pixels[std::size_t(y) * row]);
   GLenum err = glGetError();
   if (err != GL_NO_ERROR) throw InternalError(fmt::format("GL error 0x{:x} while rendering {}", err, job.lab));
   result.outcome = RenderOutcome::ok;

@@ -1,5 +1,5 @@
-// Isolation of untrusted shaders: renders run in a child process (`shadelab __worker`) that is
-// started once per RenderWorker and reused, so a process start (~70 ms with LLVM loaded) is paid
+// Isolation of untrusted shaders, the grader's side (GL-free): renders run in a child process
+// (`shadelab __worker`, render/worker_main.cpp) that is started once per RenderWorker and reused, so a process start (~70 ms with LLVM loaded) is paid
 // once per submission, not per render. A render past the time limit is killed (an endless loop
 // in a fragment shader hangs glFinish for ever) and a dead child is a `crash` verdict.
 // A worker never outlives its grader: it watches its job pipe and exits when the grader is gone.
@@ -10,7 +10,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <GL/gl.h>
 #include <fmt/format.h>
 
 #include <chrono>
@@ -22,11 +21,16 @@
 #include "shadelab/error.hpp"
 #include "shadelab/lifecycle.hpp"
 #include "shadelab/render.hpp"
+#include "worker/wire.hpp"
 
 extern char** environ;
 
 namespace shadelab {
 namespace fs = std::filesystem;
+using wire::Clock;
+using wire::read_all;
+using wire::send_message;
+using wire::write_all;
 
 const char* to_string(RenderOutcome o) {
   switch (o) {
@@ -99,142 +103,6 @@ RenderJob RenderJob::from_json(const nlohmann::json& j) {
   return job;
 }
 
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-bool write_all(int fd, const void* data, std::size_t size) {
-  auto* p = static_cast<const char*>(data);
-  while (size > 0) {
-    ssize_t n = ::write(fd, p, size);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    p += n;
-    size -= std::size_t(n);
-  }
-  return true;
-}
-
-// Reads exactly `size` bytes, or fails: 0 = EOF/error, -1 = deadline passed.
-int read_all(int fd, void* data, std::size_t size, Clock::time_point deadline, bool use_deadline) {
-  auto* p = static_cast<char*>(data);
-  while (size > 0) {
-    if (use_deadline) {
-      auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
-      if (left <= 0) return -1;
-      pollfd pfd{fd, POLLIN, 0};
-      int r = ::poll(&pfd, 1, int(std::min<long long>(left, 1 << 30)));
-      if (r < 0 && errno == EINTR) continue;
-      if (r < 0) return 0;  // a broken pipe end: never fall through to a read without deadline
-      if (r == 0) return -1;
-    }
-    ssize_t n = ::read(fd, p, size);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return 0;
-    p += n;
-    size -= std::size_t(n);
-  }
-  return 1;
-}
-
-bool send_message(int fd, const std::string& text) {
-  std::uint64_t len = text.size();
-  return write_all(fd, &len, sizeof len) && write_all(fd, text.data(), text.size());
-}
-
-// The grader's death must end this process even mid-render (an endless loop never returns from
-// glFinish), however the grader dies (kill -9 included). Not PR_SET_PDEATHSIG: it fires when the
-// forking *thread* ends, and the reference worker is restarted from a std::async thread that
-// ends with its check. The job pipe is the lifeline instead: only the grader holds its write end
-// (O_CLOEXEC), so once the grader is gone poll reports POLLHUP — at once if it died before this
-// thread started, which closes the race between fork and watch.
-void exit_when_parent_is_gone(int in_fd) {
-  auto watch = [in_fd] {
-    pollfd pfd{in_fd, 0, 0};  // no events asked: POLLHUP and POLLERR are always reported
-    for (;;) {
-      int r = ::poll(&pfd, 1, -1);
-      if (r < 0 && errno == EINTR) continue;
-      if (r < 0) return;  // cannot watch: the read loop still ends at EOF between renders
-      if (pfd.revents & (POLLHUP | POLLERR | POLLNVAL)) ::_exit(0);
-    }
-  };
-  try {
-    std::thread(watch).detach();
-  } catch (const std::system_error&) {
-    // No thread under a tiny --memory-mb: the worker still ends at EOF between renders.
-  }
-}
-
-// Test hook (tests/cli/lifecycle_cases.sh): with SHADELAB_TEST_KILL_REFERENCE_WORKER_ONCE=FILE,
-// the reference worker dies in the middle of a render while FILE does not exist yet, and creates
-// it, so it dies exactly once and the grader's retry on a fresh worker is exercised for real.
-void test_hook_kill_reference_once() {
-  const char* marker = std::getenv("SHADELAB_TEST_KILL_REFERENCE_WORKER_ONCE");
-  const char* role = std::getenv("SHADELAB_WORKER_ROLE");
-  if (!marker || !*marker || !role || std::strcmp(role, "reference") != 0) return;
-  int fd = ::open(marker, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) return;
-  ::close(fd);
-  ::raise(SIGKILL);
-}
-
-}  // namespace
-
-int run_render_worker(int in_fd, int out_fd, const fs::path& root, const fs::path& cache_dir,
-                      const fs::path& display_base) {
-  exit_when_parent_is_gone(in_fd);
-  // Create the GL context (and load LLVM) before saying ready, so that start-up time never
-  // counts against a render's time limit.
-  std::unique_ptr<Renderer> renderer;
-  std::string startup_error;
-  try {
-    renderer = std::make_unique<Renderer>(root, cache_dir, display_base);
-  } catch (const std::exception& e) {
-    startup_error = e.what();
-  }
-  // "ready" and what the GL context is (the Renderer made it current here), for the grade's run record.
-  std::string ready = startup_error;
-  if (startup_error.empty()) {
-    auto gl_string = [](GLenum name) {
-      const GLubyte* text = glGetString(name);
-      return text ? std::string(reinterpret_cast<const char*>(text)) : std::string();
-    };
-    ready = "ready " + nlohmann::json({{"gl_renderer", gl_string(GL_RENDERER)}, {"gl_version", gl_string(GL_VERSION)}}).dump();
-  }
-  if (!send_message(out_fd, ready)) return 1;
-  if (!renderer) return 3;
-  for (;;) {
-    std::uint64_t len = 0;
-    if (read_all(in_fd, &len, sizeof len, {}, false) != 1) return 0;  // parent closed: done
-    std::string text(len, '\0');
-    if (read_all(in_fd, text.data(), len, {}, false) != 1) return 0;
-    test_hook_kill_reference_once();
-    RenderResult result;
-    try {
-      result = renderer->render(RenderJob::from_json(nlohmann::json::parse(text)));
-    } catch (const InputError& e) {
-      result.outcome = RenderOutcome::input_error;
-      result.message = e.located();
-    } catch (const std::exception& e) {
-      result.outcome = RenderOutcome::internal_error;
-      result.message = e.what();
-    }
-    nlohmann::json header = {{"outcome", to_string(result.outcome)},
-                             {"message", result.message},
-                             {"stats", result.stats},
-                             {"width", result.image.width},
-                             {"height", result.image.height},
-                             {"channels", result.image.channels}};
-    nlohmann::json diags = nlohmann::json::array();
-    for (auto& d : result.diagnostics) diags.push_back(diagnostic_to_json(d));
-    header["diagnostics"] = diags;
-    std::uint64_t bytes = result.image.pixels.size() * sizeof(float);
-    if (!send_message(out_fd, header.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) || !write_all(out_fd, &bytes, sizeof bytes) ||
-        !write_all(out_fd, result.image.pixels.data(), bytes))
-      return 1;
-  }
-}
-
 RenderWorker::RenderWorker(WorkerOptions options) : options_(std::move(options)) {}
 RenderWorker::~RenderWorker() { stop(); }
 
@@ -245,7 +113,7 @@ void RenderWorker::start() {
   // /proc/self/exe still runs this binary when a rebuild has replaced the file on disk.
   fs::path exe = options_.executable.empty() ? fs::path("/proc/self/exe") : options_.executable;
   std::string root = options_.root.string(), cache = options_.cache_dir.string(),
-              base = options_.display_base.string(), exe_s = exe.string();
+              base = options_.display_base.string(), exe_s = exe.string(), backend = options_.backend;
   rlim_t mem = rlim_t(options_.memory_mb) << 20;
   // The role goes in the environment, so `ps e` and the test hook can tell the workers apart.
   std::vector<std::string> env;
@@ -270,7 +138,7 @@ void RenderWorker::start() {
     rlimit lim{mem, mem};
     ::setrlimit(RLIMIT_AS, &lim);
     ::setpgid(0, 0);
-    const char* argv[] = {exe_s.c_str(), "__worker", root.c_str(), cache.c_str(), base.c_str(), nullptr};
+    const char* argv[] = {exe_s.c_str(), "__worker", root.c_str(), cache.c_str(), base.c_str(), backend.c_str(), nullptr};
     ::execve(exe_s.c_str(), const_cast<char* const*>(argv), envp.data());
     ::_exit(127);
   }

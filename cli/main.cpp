@@ -9,15 +9,15 @@
 
 #include "shadelab/error.hpp"
 #include "shadelab/lifecycle.hpp"
-#include "shadelab/render.hpp"
+#include "shadelab/renderer.hpp"
 #include "shadelab/text.hpp"
 #include "verbs.hpp"
 
 int main(int argc, char** argv) {
   // The render worker is this same executable, started by RenderWorker with pipes on fds 3 and 4.
-  if (argc == 5 && std::strcmp(argv[1], "__worker") == 0) {
+  if (argc == 6 && std::strcmp(argv[1], "__worker") == 0) {
     try {
-      return shadelab::run_render_worker(3, 4, argv[2], argv[3], argv[4]);
+      return shadelab::run_render_worker(3, 4, argv[2], argv[3], argv[4], argv[5]);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "shadelab worker: %s\n", e.what());
       return 3;

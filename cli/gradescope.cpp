@@ -141,11 +141,11 @@ void write_zip(const fs::path& path, const std::vector<Member>& members) {
 void build_package(const GradescopeArgs& args) {
   fs::path root = args.root, source = args.source;
   check_outputs({{"-o", args.output}},
-                {root / "labs", root / "reference", root / "student", source / "harness", source / "report"});
-  for (const char* needed : {"CMakeLists.txt", "CMakePresets.json", "harness", "report", ".ci/packages.txt"})
+                {root / "labs", root / "reference", root / "student", source / "harness", source / "report", source / "cli"});
+  for (const char* needed : {"CMakeLists.txt", "CMakePresets.json", "harness", "report", "cli", ".ci/packages.txt"})
     if (!fs::exists(source / needed))
       throw InputError(fmt::format("--source {} lacks {}: give the shadelab source tree (the folder holding "
-                                   "CMakeLists.txt, harness/ and report/)",
+                                   "CMakeLists.txt, harness/, report/ and cli/)",
                                    source.string(), needed));
   std::vector<std::string> names = args.labs;
   if (names.empty()) names = list_labs(root / "labs");
@@ -204,6 +204,7 @@ void build_package(const GradescopeArgs& args) {
   };
   add_tree(head, source / "harness", "harness");
   add_tree(head, source / "report", "report");
+  add_tree(head, source / "cli", "cli");
   members.insert(members.begin(), head.begin(), head.end());
   write_zip(args.output, members);
   fmt::print("wrote {}: {} files, labs {}; upload it as the autograder of a Gradescope programming assignment\n",
