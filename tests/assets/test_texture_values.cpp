@@ -141,6 +141,24 @@ void check_normal_map() {
   CHECK(all_flat);
 }
 
+// Levels as the parallax lab sets them: plateaus at exactly 0 (mortar) and exactly 1 (the tallest
+// brick tops), so the steep/POM rule for a hit on the very first sample is exercised.
+void check_bricks_levels() {
+  TextureData plain = make("bricks", json::object(), 512);
+  TextureData levels = make("bricks", json{{"level_low", 0.115}, {"level_high", 0.97}}, 512);
+  std::size_t zeros = 0, ones = 0;
+  for (float h : levels.texels) {
+    zeros += h == 0.0f;
+    ones += h == 1.0f;
+  }
+  const double n = double(levels.texels.size());
+  std::printf("bricks with levels [0.115, 0.97]: %.2f%% at 0, %.2f%% at 1\n", 100.0 * zeros / n, 100.0 * ones / n);
+  CHECK_MSG(zeros / n > 0.01 && ones / n > 0.01, "both plateaus cover at least 1% of the texels");
+  std::size_t plain_extremes = 0;
+  for (float h : plain.texels) plain_extremes += h == 0.0f || h == 1.0f;
+  CHECK_MSG(plain_extremes == 0, "the defaults (levels 0 and 1) leave the height map as it was");
+}
+
 void check_input_errors() {
   CHECK_THROWS_WITH(InputError, make("brick", json::object(), 8), "brick'", "bricks", "caustics", "normal_from_height");
   CHECK_THROWS_WITH(InputError, make("bricks", json{{"row", 8}}, 8), "'row'", "rows", "columns", "seed");
@@ -165,6 +183,7 @@ int test_texture_values(int, char*[]) {
   check_all_generators_in_range();
   check_blend_map();
   check_bricks_determinism();
+  check_bricks_levels();
   check_normal_map();
   check_input_errors();
   return TEST_RESULT();

@@ -1,11 +1,18 @@
 #!/usr/bin/env python3
-"""Lab-level proof for one lab: the reference scores max_score on every check, the templates run
-and score less, every known-wrong submission in tests/mutants/<lab>/ loses points on the checks it targets (and
-on whole-program checks) while keeping full points everywhere else, and every equivalent rewrite
-of the reference in tests/equivalents/<lab>/ keeps full points (the thresholds are not tuned to
-one way of writing the answer).
+"""Lab-level proof for one lab, from its lab.toml:
 
-usage: check_lab.py SHADELAB REPO_ROOT LAB WORKDIR [reference|template|mutants|equivalents|MUTANT_NAME]
+  reference    the reference scores max_score on every check, gets no diagnosis, and every uniform
+               an exercise's program reads is varied by a check of that exercise (blind spots)
+  template     the templates run, lose points on EVERY check, and get no wrong diagnosis
+  equivalents  every rewrite in tests/equivalents/<lab>/ keeps full points and gets no diagnosis
+  mistakes[:EXERCISE]  every [[mistakes]] entry (of EXERCISE) loses points on each check it lists
+               (default: every check of its exercise), every failing check names it ("looks like")
+               and no other, and every check of the exercise loses points for at least one mistake
+  NAME         one mistake, as above
+
+Each mode writes WORKDIR/summary.json (per check: worst metrics) for tests/lab/thresholds_table.py.
+
+usage: check_lab.py SHADELAB REPO_ROOT LAB WORKDIR MODE
 """
 import json, shutil, subprocess, sys, tomllib
 from pathlib import Path
@@ -14,12 +21,21 @@ shadelab, root, lab, work, what = sys.argv[1], Path(sys.argv[2]), sys.argv[3], P
 work.mkdir(parents=True, exist_ok=True)
 cache = work / "cache"
 failures = []
+lab_toml = tomllib.loads((root / "labs" / lab / "lab.toml").read_text())
+exercise_file = {e["name"]: e["file"] for e in lab_toml["exercises"]}
+checks_spec = {c["name"]: c for c in lab_toml["checks"]}
+mistakes = {m["name"]: m for m in lab_toml.get("mistakes", [])}
+summary_out = {}
+
+# Harness uniforms the lab cannot vary by name (the camera and the light vary by view).
+HARNESS_UNIFORMS = {"u_model", "u_view", "u_projection", "u_normal_matrix", "u_eye_world", "u_eye_object",
+                    "u_light_world", "u_light_object", "u_light_color", "u_resolution"}
 
 
-def grade(submission: Path, name: str) -> dict:
+def grade(submission: Path, name: str, extra=()) -> dict:
     out = work / f"{name}.json"
     cmd = [shadelab, "grade", "--root", str(root), "--lab", lab, "--submission", str(submission),
-           "--cache", str(cache), "--json", str(out)]
+           "--cache", str(cache), "--json", str(out), "--quiet", "--hints", "diagnosis", *extra]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
         print(proc.stdout, proc.stderr)
@@ -27,14 +43,13 @@ def grade(submission: Path, name: str) -> dict:
     return json.loads(out.read_text())["labs"][0]
 
 
-def overlay(files_dir: Path, name: str) -> Path:
-    """A submission made of the reference with the .glsl files of `files_dir` copied over it."""
+def overlay(files: list, name: str) -> Path:
+    """A submission made of the reference with `files` copied over it."""
     sub = work / "submissions" / name
     shutil.rmtree(sub, ignore_errors=True)
     shutil.copytree(root / "reference" / lab, sub / lab)
-    for f in files_dir.iterdir():
-        if f.suffix == ".glsl":
-            shutil.copy(f, sub / lab / f.name)
+    for f in files:
+        shutil.copy(f, sub / lab / f.name)
     return sub
 
 
@@ -42,67 +57,157 @@ def checks_of(result: dict) -> dict:
     return {c["name"]: c for c in result["checks"]}
 
 
-def summary(c: dict) -> str:
+def worst(c: dict) -> dict:
     metrics = [v["metrics"] for v in c["views"] if v.get("metrics")]
-    worst = ""
-    if metrics and "ssim" in metrics[0]:
-        worst = f"min SSIM {min(m['ssim'] for m in metrics):.4f}, min PSNR {min(m['psnr'] for m in metrics):.2f}"
-    elif metrics:
-        worst = f"max |d| {max(m['max_abs'] for m in metrics):.4g}"
-    return f"{c['name']}: {c['status']} {c['points']:.2f}/{c['max_points']:.2f} {worst}"
+    if not metrics:
+        return {}
+    if "ssim" in metrics[0]:
+        return {"ssim": min(m["ssim"] for m in metrics), "psnr": min(m["psnr"] for m in metrics)}
+    return {"max_abs": max(m["max_abs"] for m in metrics)}
+
+
+def summary(c: dict) -> str:
+    w = worst(c)
+    text = ", ".join(f"{k} {v:.4g}" for k, v in w.items())
+    d = c.get("diagnosis")
+    return (f"{c['name']}: {c['status']} {c['points']:.2f}/{c['max_points']:.2f} {text}"
+            + (f" [looks like {d['mistake']}]" if d else ""))
+
+
+def record(kind: str, name: str, c: dict):
+    summary_out.setdefault(kind, {}).setdefault(c["name"], {})[name] = {
+        "points": c["points"], "max_points": c["max_points"], "worst": worst(c),
+        "diagnosis": (c.get("diagnosis") or {}).get("mistake")}
+
+
+def mistake_targets(m: dict) -> list:
+    return m.get("checks") or [n for n, c in checks_spec.items() if c["exercise"] == m["exercise"]]
+
+
+def varied_uniforms(check: dict) -> set:
+    """Uniforms a check gives at least two values: across its views' params and its parameter
+    sets (a uniform a set leaves out keeps its default), or drawn from a [random_views] range."""
+    defaults = {"u_time": 0.0, **lab_toml.get("uniforms", {})}
+    values = {}
+    for v in check.get("views", []) or [None]:
+        view_params = lab_toml["views"][v].get("params", {}) if v else {}
+        for p in check.get("params", [{}]):
+            merged = {**view_params, **p}
+            for k in set(defaults) | set(merged):
+                values.setdefault(k, set()).add(json.dumps(merged.get(k, defaults.get(k))))
+    out = {k for k, vs in values.items() if len(vs) > 1}
+    if check.get("random_views", 0) > 0:
+        out |= set(lab_toml.get("random_views", {}).get("params", {}))
+    return out
 
 
 if what == "reference":
     result = grade(root / "reference", "reference")
     for c in result["checks"]:
         print(summary(c))
+        record("reference", "reference", c)
         if c["status"] != "pass" or abs(c["points"] - c["max_points"]) > 1e-9:
             failures.append(f"reference {c['name']}: {c['status']} {c['message']}")
+        if c.get("diagnosis"):
+            failures.append(f"reference {c['name']} must get no diagnosis, got {c['diagnosis']['mistake']}")
     if result["score"] < result["max_score"]:
         failures.append(f"reference scores {result['score']} < {result['max_score']}")
+    # Blind spots: a uniform an exercise's program reads must be varied by a check of that exercise,
+    # or a function that hard-codes its default value passes.
+    read, varied = {}, {}
+    for c in result["checks"]:
+        spec = checks_spec[c["name"]]
+        uniforms = set(c.get("stats", {}).get("uniforms_read", [])) - HARNESS_UNIFORMS
+        if not c.get("stats", {}).get("uniforms_read"):
+            failures.append(f"check {c['name']}: the grade recorded no uniforms_read (the renderer must list them)")
+        read.setdefault(spec["exercise"], set()).update(uniforms)
+        varied.setdefault(spec["exercise"], set()).update(varied_uniforms(spec))
+    for exercise, names in sorted(read.items()):
+        if exercise == "all":
+            continue
+        missing = sorted(names - varied[exercise])
+        print(f"exercise {exercise}: reads {sorted(names)}; varied {sorted(names & varied[exercise])}")
+        if missing:
+            failures.append(f"exercise {exercise}: its programs read {missing}, which no check of it varies "
+                            f"(add a params set or a [random_views] range)")
+    # Every whole-program check is the target of at least one known mistake (the mistakes test proves it).
+    for n, c in checks_spec.items():
+        if not any(n in mistake_targets(m) for m in mistakes.values()):
+            failures.append(f"check {n}: no [[mistakes]] entry lists it, so nothing proves it can fail")
 
 elif what == "template":
     result = grade(root / "student", "template")
     for c in result["checks"]:
         print(summary(c))
+        record("template", "template", c)
         if c["status"] in ("timeout", "crash"):
             failures.append(f"template {c['name']} must run, got {c['status']}")
         if c["diagnostics"]:
             failures.append(f"template {c['name']} must compile: {c['diagnostics'][0]['text']}")
+        if not c["points"] < c["max_points"] - 1e-9:
+            failures.append(f"template must lose points on {c['name']}, got {c['points']}/{c['max_points']}")
+        if c.get("diagnosis"):
+            failures.append(f"template {c['name']} is no known mistake, got 'looks like {c['diagnosis']['mistake']}'")
     if not result["score"] < 0.5 * result["max_score"]:
         failures.append(f"templates must score clearly less than the maximum: {result['score']} / {result['max_score']}")
 
 elif what == "equivalents":
     for edir in sorted(p for p in (root / "tests" / "equivalents" / lab).iterdir() if p.is_dir()):
-        result = grade(overlay(edir, "equivalent_" + edir.name), "equivalent_" + edir.name)
-        print(f"-- {edir.name}: {sorted(f.name for f in edir.glob('*.glsl'))}")
+        files = sorted(edir.glob("*.glsl"))
+        for f in files:
+            if (root / "reference" / lab / f.name).read_bytes() == f.read_bytes():
+                failures.append(f"equivalent {edir.name}/{f.name} is a byte copy of the reference: it proves nothing")
+        result = grade(overlay(files, "equivalent_" + edir.name), "equivalent_" + edir.name)
+        print(f"-- {edir.name}: {[f.name for f in files]}")
         for c in result["checks"]:
             print("   " + summary(c))
+            record("equivalents", edir.name, c)
             if abs(c["points"] - c["max_points"]) > 1e-9:
                 failures.append(f"equivalent {edir.name} must keep full points on {c['name']}: {c['message']}")
+            if c.get("diagnosis"):
+                failures.append(f"equivalent {edir.name} {c['name']} must get no diagnosis")
 
 else:
-    mutants_dir = root / "tests" / "mutants" / lab
-    names = sorted(p.name for p in mutants_dir.iterdir() if p.is_dir()) if what == "mutants" else [what]
-    ref_checks = checks_of(grade(root / "reference", "reference"))
-    whole = {n for n, c in ref_checks.items() if c["exercise"] == "all"}
+    if what == "mistakes" or what.startswith("mistakes:"):
+        exercise = what.partition(":")[2]
+        names = [n for n, m in mistakes.items() if not exercise or m["exercise"] == exercise]
+        if not names:
+            sys.exit(f"FAIL: lab {lab} has no [[mistakes]] entry" + (f" for exercise {exercise}" if exercise else ""))
+    else:
+        names, exercise = [what], ""
+    caught = set()
     for name in names:
-        mdir = mutants_dir / name
-        meta = tomllib.loads((mdir / "mutant.toml").read_text())
-        targets = set(meta["targets"])
-        unknown = targets - set(ref_checks)
+        m = mistakes[name]
+        targets = set(mistake_targets(m))
+        unknown = targets - set(checks_spec)
         if unknown:
-            failures.append(f"{name}: mutant.toml targets unknown checks {sorted(unknown)}")
-        checks = checks_of(grade(overlay(mdir, name), name))
-        print(f"-- {name}: {meta.get('description', '')}")
+            failures.append(f"{name}: lists unknown checks {sorted(unknown)}")
+        folder = root / "labs" / lab / "mistakes" / name
+        files = sorted(folder.glob("*.glsl"))
+        if [f.name for f in files] != [exercise_file[m["exercise"]]]:
+            failures.append(f"{name}: {folder} must hold exactly {exercise_file[m['exercise']]}")
+            continue
+        # Only its exercise's checks and the whole programs can see it (isolation does the rest).
+        checks = checks_of(grade(overlay(files, name), name, ["--exercise", m["exercise"], "--exercise", "all"]))
+        print(f"-- {name}")
         for cname, c in checks.items():
-            if cname in targets or cname in whole:
-                print("   " + summary(c))
+            print("   " + summary(c))
+            record("mistakes", name, c)
+            if c["points"] < c["max_points"] - 1e-9:
+                caught.add(cname)
             if cname in targets and not c["points"] < c["max_points"] - 1e-9:
                 failures.append(f"{name}: must lose points on {cname}, got {c['points']}/{c['max_points']}")
-            if cname not in targets and cname not in whole and c["points"] < c["max_points"] - 1e-9:
-                failures.append(f"{name}: must keep full points on {cname}, got {c['points']}/{c['max_points']}: {c['message']}")
+            got = (c.get("diagnosis") or {}).get("mistake")
+            if c["status"] == "fail" and got != name:
+                failures.append(f"{name}: {cname} fails and must say 'looks like {name}', got {got or 'no diagnosis'}")
+            if c["status"] != "fail" and got:
+                failures.append(f"{name}: {cname} does not fail but names {got}")
+    if what == "mistakes" or exercise:
+        for cname, c in checks_spec.items():
+            if (not exercise or c["exercise"] == exercise) and c["exercise"] != "all" and cname not in caught:
+                failures.append(f"check {cname}: no known mistake of its exercise loses points on it")
 
+(work / "summary.json").write_text(json.dumps(summary_out, indent=1))
 for f in failures:
     print("FAIL:", f)
 sys.exit(1 if failures else 0)

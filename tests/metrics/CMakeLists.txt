@@ -21,13 +21,13 @@ set_tests_properties(metrics_unit PROPERTIES LABELS unit)
 
 add_executable(metrics_shared_pair_test metrics_shared_pair_test.cpp)
 target_link_libraries(metrics_shared_pair_test PRIVATE shadelab_core)
-add_test(NAME metrics_shared_pair COMMAND metrics_shared_pair_test ${SHADELAB_FLIP_DATA_DIR})
+add_test(NAME metrics_shared_pair COMMAND ${SHADELAB_NO_SKIP_UNDER_CI} $<TARGET_FILE:metrics_shared_pair_test> ${SHADELAB_FLIP_DATA_DIR})
 set_tests_properties(metrics_shared_pair PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 
 add_executable(metrics_ssim_vs_skimage_test metrics_ssim_vs_skimage_test.cpp)
 target_link_libraries(metrics_ssim_vs_skimage_test PRIVATE shadelab_core)
 add_test(NAME metrics_ssim_vs_skimage
-         COMMAND metrics_ssim_vs_skimage_test ${SHADELAB_METRICS_PYTHON}
+         COMMAND ${SHADELAB_NO_SKIP_UNDER_CI} $<TARGET_FILE:metrics_ssim_vs_skimage_test> ${SHADELAB_METRICS_PYTHON}
                  ${CMAKE_CURRENT_SOURCE_DIR}/skimage_ssim.py ${CMAKE_CURRENT_BINARY_DIR}/ssim_pairs)
 set_tests_properties(metrics_ssim_vs_skimage PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 
@@ -36,7 +36,7 @@ add_executable(metrics_timing metrics_timing.cpp)
 target_link_libraries(metrics_timing PRIVATE shadelab_core)
 
 if(TARGET shadelab)
-  set(_compare_check ${SHADELAB_METRICS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_compare_cli.py)
+  set(_compare_check ${SHADELAB_NO_SKIP_UNDER_CI} ${SHADELAB_METRICS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_compare_cli.py)
   add_test(NAME cli_compare_shared_pair_json
            COMMAND ${_compare_check} json $<TARGET_FILE:shadelab> ${SHADELAB_FLIP_DATA_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_compare_json)

@@ -9,7 +9,7 @@ endif()
 add_executable(report_png_check png_check.cpp)
 target_link_libraries(report_png_check PRIVATE OpenImageIO::OpenImageIO)
 
-set(_report_test ${SHADELAB_REPORT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py)
+set(_report_test ${SHADELAB_NO_SKIP_UNDER_CI} ${SHADELAB_REPORT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py)
 set(_report_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 set(_report_plot ${CMAKE_BINARY_DIR}/report/plot/shadelab-plot)
 set(_report_fixture ${CMAKE_CURRENT_SOURCE_DIR}/fixture)

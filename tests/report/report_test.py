@@ -332,7 +332,7 @@ def make_mutant_submission(source, mutant_of, work):
     lab, name = mutant_of.split("/")
     folder = os.path.join(work, name)
     shutil.copytree(os.path.join(source, "reference", lab), os.path.join(folder, lab))
-    mutant_dir = os.path.join(source, "tests", "mutants", lab, name)
+    mutant_dir = os.path.join(source, "labs", lab, "mistakes", name)
     for file in os.listdir(mutant_dir):
         if file.endswith(".glsl"):
             shutil.copy(os.path.join(mutant_dir, file), os.path.join(folder, lab, file))
@@ -607,7 +607,7 @@ def main():
     parser.add_argument("--png-check")
     parser.add_argument("--fixture")
     parser.add_argument("--source")
-    parser.add_argument("--mutant-of", help="LAB/NAME under tests/mutants")
+    parser.add_argument("--mutant-of", help="LAB/NAME under labs/LAB/mistakes")
     parser.add_argument("--work", required=True)
     args = parser.parse_args()
     try:

@@ -75,6 +75,17 @@ struct ExerciseSpec {
 struct VariantSpec {
   std::string name, exercise;
   std::filesystem::path file;
+  std::string text;   // what it is, for the message of a check that accepts it ("the lab text's planes")
+};
+
+// A known mistake: the reference's file of `exercise` with one error, and what to tell a student
+// whose failing check looks like it.
+struct MistakeSpec {
+  std::string name, exercise;
+  std::filesystem::path file;        // labs/<lab>/mistakes/<name>/<the exercise's file>
+  std::vector<std::string> checks;   // the checks it must lose points on (the suite proves it)
+  std::string text;                  // names the mistake and why it is wrong, not the answer
+  int line = 0;                      // of its [[mistakes]] table
 };
 
 // Metric thresholds of a check (absent = not tested).
@@ -97,6 +108,7 @@ struct CheckSpec {
   double points = 1.0;
   bool bonus = false;
   Thresholds require, expect;
+  std::vector<std::string> accept;   // [[variants]] as correct as the reference
 };
 
 // A step of a showcase: one reference render with defines and variants.
@@ -140,6 +152,8 @@ struct Lab {
   // bodies (each object is linked with the others, a body would be defined twice).
   std::vector<std::filesystem::path> shared_declarations;
   std::vector<VariantSpec> variants;
+  std::vector<MistakeSpec> mistakes;
+  std::string hints = "diagnosis";   // what a failing check discloses: none | diagnosis | full
   std::vector<CheckSpec> checks;
   std::vector<ShowcaseSpec> showcases;
   std::vector<SweepSpec> sweeps;

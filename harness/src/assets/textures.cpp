@@ -33,12 +33,15 @@ std::map<std::string, TextureGeneratorImpl> build_table() {
   bricks["noise"] = 0.04;
   bricks["mortar_height"] = 0.1;
   bricks["top_variation"] = 0.08;
+  bricks["level_low"] = 0.0;
+  bricks["level_high"] = 1.0;
   add("bricks", bricks, 1, 1, false,
       "Running-bond brick height map, 1 = brick top, mortar low; tiles. rows/columns: bricks per tile "
       "(even rows keep the bond across the wrap); mortar: half joint width and bevel: rounded edge width, "
       "both in uv; noise: share of periodic fBm; mortar_height: joint level; top_variation: per-brick "
-      "height spread; seed. Store as r16.",
-      generate_bricks);
+      "height spread; level_low/level_high: heights stretched to 0/1 and clipped beyond (plateaus at "
+      "exactly 0 and 1); seed. Store as r16.",
+      generate_bricks, 2);
 
   json albedo = brick_layout_defaults();
   albedo["brick_color"] = {0.33, 0.085, 0.045};

@@ -55,7 +55,12 @@ float brick_height(const json& p, const BrickLayout& layout, float u, float v) {
   float shape = mortar_height + (top - mortar_height) * profile;
   float grain = 0.5f + 0.5f * periodic_fbm(u, v, 8, 4, 0.5f, layout.seed ^ 0x5eedU);
   // A convex mix keeps h in [0, 1] without clipping the brick tops flat.
-  return clamp01((1.0f - noise) * shape + noise * grain);
+  float h = (1.0f - noise) * shape + noise * grain;
+  // Levels stretch [level_low, level_high] to [0, 1] and clip the rest: plateaus at exactly 0 and 1,
+  // so a rule for a sample at the very top (or bottom) of the relief is really exercised.
+  float low = float(param_number(p, "level_low")), high = float(param_number(p, "level_high"));
+  if (high > low) h = (h - low) / (high - low);
+  return clamp01(h);
 }
 
 }  // namespace

@@ -356,6 +356,9 @@ RenderResult Renderer::render(const RenderJob& job) {
 
   double compile_ms = 0, textures_ms = 0;
   int generated = 0;
+  // The active value uniforms the lab gives (not the camera's, the light's or a sampler): what a
+  // test of the checks' blind spots compares with the uniforms the checks vary.
+  std::vector<std::string> uniforms_read;
   std::vector<const CompiledProgram*> programs;
   for (auto* d : draws) {
     const CompiledProgram& p = s.program(job, lab, *d, compile_ms);
@@ -415,7 +418,10 @@ RenderResult Renderer::render(const RenderJob& job) {
       else if (name == "u_light_world") v3(job.light_position);
       else if (name == "u_light_object") v3(light_object);
       else if (name == "u_light_color") v3(lab.light_color);
-      else if (name == "u_time" && !values.contains("u_time")) glUniform1f(loc, time);
+      else if (name == "u_time" && !values.contains("u_time")) {
+        glUniform1f(loc, time);
+        uniforms_read.push_back(name);  // a time is a value a check can vary
+      }
       else if (name == "u_resolution") glUniform2f(loc, float(job.width), float(job.height));
       else if (is_sampler(type)) {
         auto it = lab.textures.find(name);
@@ -463,6 +469,8 @@ RenderResult Renderer::render(const RenderJob& job) {
         glBindTexture(tex.target, tex.id);
         glUniform1i(loc, unit++);
       } else if (values.contains(name)) {
+        if (std::find(uniforms_read.begin(), uniforms_read.end(), name) == uniforms_read.end())
+          uniforms_read.push_back(name);
         if (!set_uniform_json(loc, type, values[name]))
           throw InputError(fmt::format("uniform '{}' has a GLSL type that its value {} in lab.toml does not fit", name,
                                        values[name].dump()),
@@ -506,7 +514,8 @@ RenderResult Renderer::render(const RenderJob& job) {
                   {"textures_ms", textures_ms},
                   {"draw_ms", draw_ms},
                   {"total_ms", ms_since(t_start)},
-                  {"textures_generated", generated}};
+                  {"textures_generated", generated},
+                  {"uniforms_read", uniforms_read}};
   return result;
 }
 

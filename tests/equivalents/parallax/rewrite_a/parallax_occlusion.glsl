@@ -1,22 +1,30 @@
+// POM with the crossing found as a linear root: the ray-minus-relief gap g(t) along the last
+// segment, t = g_after / (g_after - g_before) measured from the hit toward the sample before.
 vec2 parallax_uv_occlusion(vec2 uv, vec3 view_dir, float height_scale, sampler2D height_map) {
-  vec2 dx = dFdx(uv), dy = dFdy(uv);
-  float n = float(int(mix(32.0, 8.0, clamp(view_dir.z, 0.0, 1.0))));
-  float layer = 1.0 / n;
-  vec2 delta = view_dir.xy / view_dir.z * height_scale / n;
-  vec2 cur = uv + view_dir.xy / view_dir.z * height_scale;
-  float ray = 1.0;
-  float h = textureGrad(height_map, cur, dx, dy).r;
-  int i = 0;
-  while (h < ray && i < 40) {
-    cur -= delta;
-    ray -= layer;
-    h = textureGrad(height_map, cur, dx, dy).r;
-    ++i;
+  vec2 gx = dFdx(uv), gy = dFdy(uv);
+  int layers = int(mix(32.0, 8.0, clamp(view_dir.z, 0.0, 1.0)));
+  vec2 top = view_dir.xy * height_scale / max(view_dir.z, 1e-3);
+  vec2 hit_uv = uv, before_uv = uv;
+  float g_hit = 0.0, g_before = 0.0;
+  int hit_k = -1;
+  float g_last = 0.0;
+  vec2 last_uv = uv;
+  for (int k = 0; k <= 32; k++) {
+    if (hit_k >= 0 || k > layers) continue;
+    float level = float(layers - k) / float(layers);
+    vec2 p = uv + top * level;
+    float g = textureGrad(height_map, p, gx, gy).r - level;
+    if (k == layers || g >= 0.0) {
+      hit_k = k;
+      hit_uv = p;
+      g_hit = g;
+      before_uv = last_uv;
+      g_before = g_last;
+    }
+    last_uv = p;
+    g_last = g;
   }
-  if (i == 0) return cur;
-  vec2 prev = cur + delta;
-  float after = h - ray;
-  float before = textureGrad(height_map, prev, dx, dy).r - (ray + layer);
-  float w = after / (after - before);
-  return prev * w + cur * (1.0 - w);
+  if (hit_k <= 0) return hit_uv;
+  float t = g_hit / (g_hit - g_before);
+  return hit_uv + (before_uv - hit_uv) * t;
 }

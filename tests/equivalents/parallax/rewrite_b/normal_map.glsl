@@ -1,6 +1,6 @@
-// Exercise 1 — normale en espace tangent (tangent-space normal from the normal map).
-// The map stores n * 0.5 + 0.5 in linear RGB, OpenGL convention (+Y = green = toward +v).
+// The remap as one fused multiply-add per component, then an explicit inverse length.
 vec3 tangent_space_normal(sampler2D normal_map, vec2 uv) {
-  vec3 encoded = texture(normal_map, uv).rgb;
-  return normalize(encoded * 2.0 - 1.0);
+  vec4 texel = texture(normal_map, uv);
+  vec3 n = fma(texel.xyz, vec3(2.0), vec3(-1.0));
+  return n * inversesqrt(dot(n, n));
 }

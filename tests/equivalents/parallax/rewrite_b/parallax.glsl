@@ -1,7 +1,7 @@
-// Exercise 2 — parallax mapping, as in the original program (Kaneko 2001).
-// view_dir = V = normalize(eye - P) in tangent space (toward the eye); h = 1 is the top.
-// Raised texels move toward the eye by height_scale * h * tan(theta).
+// tan(theta) times the unit horizontal direction instead of xy / z; the guard on view_dir.z only
+// acts below cos = 1e-4 (89.994 degrees), beyond the probe's 89.9.
 vec2 parallax_uv(vec2 uv, vec3 view_dir, float height_scale, sampler2D height_map) {
-  float h = texture(height_map, uv).r;
-  return uv + view_dir.xy * (height_scale * h / view_dir.z);
+  float lift = height_scale * texture(height_map, uv).r;
+  vec2 toward_eye = view_dir.xy / max(view_dir.z, 1e-4);
+  return fma(toward_eye, vec2(lift), uv);
 }

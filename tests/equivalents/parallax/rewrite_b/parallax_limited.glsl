@@ -1,6 +1,5 @@
-// Exercise 3 — parallax with offset limiting (Welsh 2004): no division by view_dir.z, no bias,
-// so |offset| <= height_scale * h at every angle.
+// The offset as the view vector scaled then projected: (V * s * h).xy.
 vec2 parallax_uv_limited(vec2 uv, vec3 view_dir, float height_scale, sampler2D height_map) {
-  float h = texture(height_map, uv).r;
-  return uv + view_dir.xy * (height_scale * h);
+  vec3 offset = view_dir * (texture(height_map, uv).r * height_scale);
+  return vec2(uv.x + offset.x, uv.y + offset.y);
 }

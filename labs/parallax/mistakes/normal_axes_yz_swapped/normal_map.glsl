@@ -1,0 +1,7 @@
+// Known mistake 'normal_axes_yz_swapped' (blue taken as y (a y-up habit)); everything else is the reference.
+// Exercise 1 — normale en espace tangent (tangent-space normal from the normal map).
+// The map stores n * 0.5 + 0.5 in linear RGB, OpenGL convention (+Y = green = toward +v).
+vec3 tangent_space_normal(sampler2D normal_map, vec2 uv) {
+  vec3 encoded = texture(normal_map, uv).rgb;
+  return normalize(encoded * 2.0 - 1.0).xzy;
+}

@@ -1,0 +1,8 @@
+// Known mistake 'parallax_h_at_shifted_uv' (h read at a shifted uv); everything else is the reference.
+// Exercise 2 — parallax mapping, as in the original program (Kaneko 2001).
+// view_dir = V = normalize(eye - P) in tangent space (toward the eye); h = 1 is the top.
+// Raised texels move toward the eye by height_scale * h * tan(theta).
+vec2 parallax_uv(vec2 uv, vec3 view_dir, float height_scale, sampler2D height_map) {
+  float h = texture(height_map, uv + view_dir.xy * height_scale).r;
+  return uv + view_dir.xy * (height_scale * h / view_dir.z);
+}

@@ -1,0 +1,58 @@
+#!/usr/bin/env python3
+"""The thresholds table of a lab README, from the summaries check_lab.py wrote: per check, its
+`require` threshold, the worst view of the reference's equivalent rewrites, the closest known
+mistake that loses points there, and the margins on both sides. Also the diagnosis rate.
+
+usage: thresholds_table.py REPO_ROOT LAB WORK_DIR...   (the lab.<lab>.* test folders, e.g.
+       build/tests/lab/work/parallax/*)
+"""
+import json, sys, tomllib
+from pathlib import Path
+
+root, lab, dirs = Path(sys.argv[1]), sys.argv[2], [Path(d) for d in sys.argv[3:]]
+spec = tomllib.loads((root / "labs" / lab / "lab.toml").read_text())
+merged = {}
+for d in dirs:
+    f = d / "summary.json"
+    if f.exists():
+        for kind, checks in json.loads(f.read_text()).items():
+            for check, rows in checks.items():
+                merged.setdefault(kind, {}).setdefault(check, {}).update(rows)
+
+print("| check | pass needs | worst correct rewrite | closest known mistake | margins (correct / mistake) |")
+print("|---|---|---|---|---|")
+named = total = 0
+for c in spec["checks"]:
+    name, req = c["name"], c["require"]
+    values = c.get("compare") == "values"
+    key = "max_abs" if values else "ssim"
+    need = f"max abs ≤ {req['max_abs_max']:g}" if values else f"SSIM ≥ {req['ssim_min']:g}, PSNR ≥ {req['psnr_min']:g}"
+    goods = {**merged.get("equivalents", {}).get(name, {}), **merged.get("reference", {}).get(name, {})}
+    bads = {n: r for n, r in merged.get("mistakes", {}).get(name, {}).items() if r["points"] < r["max_points"] - 1e-9}
+    for n, r in merged.get("mistakes", {}).get(name, {}).items():
+        if r["points"] < r["max_points"] - 1e-9:
+            total += 1
+            named += r["diagnosis"] == n
+    def metric(r):
+        return r["worst"].get(key)
+    goods = {n: r for n, r in goods.items() if metric(r) is not None}
+    bads = {n: r for n, r in bads.items() if metric(r) is not None}
+    if values:
+        good = max(goods.items(), key=lambda kv: metric(kv[1]), default=None)
+        bad = min(bads.items(), key=lambda kv: metric(kv[1]), default=None)
+        thr = req["max_abs_max"]
+        gm = f"{thr / max(metric(good[1]), 1e-12):.3g}× below" if good else "—"
+        bm = f"{metric(bad[1]) / thr:.3g}× above" if bad else "—"
+        gtxt = f"{good[0]}: {metric(good[1]):.3g}" if good else "—"
+        btxt = f"{bad[0]}: {metric(bad[1]):.3g}" if bad else "—"
+    else:
+        good = min(goods.items(), key=lambda kv: metric(kv[1]), default=None)
+        bad = max(bads.items(), key=lambda kv: metric(kv[1]), default=None)
+        thr = req["ssim_min"]
+        gm = f"+{metric(good[1]) - thr:.4f}" if good else "—"
+        bm = f"−{thr - metric(bad[1]):.4f}" if bad else "—"
+        gtxt = f"{good[0]}: SSIM {metric(good[1]):.5f}, PSNR {good[1]['worst']['psnr']:.1f}" if good else "—"
+        btxt = f"{bad[0]}: SSIM {metric(bad[1]):.4f}" if bad else "—"
+    print(f"| `{name}` | {need} | {gtxt} | {btxt} | {gm} / {bm} |")
+print()
+print(f"diagnosis: {named}/{total} failing (mistake, check) pairs name their own mistake")
