@@ -129,7 +129,7 @@ Lab load_lab(const fs::path& lab_dir_in) {
   TableReader top(root, file, "lab.toml");
   // A misspelt table first: "[lihgt]" should not surface as some later table's complaint.
   for (const char* table : {"description", "lab", "light", "uniforms", "meshes", "exercises", "draws", "textures",
-                            "views", "random_views", "variants", "checks", "showcase", "sweeps"})
+                            "views", "random_views", "variants", "mistakes", "checks", "showcase", "sweeps"})
     top.node(table);
   top.finish();
   // The order matters: each table may refer to the tables read before it (readers.hpp).
@@ -145,6 +145,7 @@ Lab load_lab(const fs::path& lab_dir_in) {
   read_random_views(top, lab);
   read_variants(top, lab);
   read_checks(top, lab);
+  read_mistakes(top, lab);
   read_showcases(top, lab);
   read_sweeps(top, lab);
   return lab;

@@ -1,6 +1,8 @@
 // Readers of what is graded: [[exercises]], [[variants]], [[checks]] (with their thresholds).
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "lab/readers.hpp"
 
 namespace shadelab::lab_detail {
@@ -76,6 +78,7 @@ void read_variants(TableReader& top, Lab& lab) {
       r.fail("exercise",
              fmt::format("no exercise named '{}'{}", v.exercise, did_you_mean(v.exercise, exercise_names(lab))));
     v.file = lab_path(r, lab.dir, "file", true);
+    v.text = r.str("text");
     if (lab.find_variant(v.name)) r.fail("name", fmt::format("variant '{}' is defined twice", v.name));
     lab.variants.push_back(v);
   });
@@ -108,9 +111,54 @@ void read_checks(TableReader& top, Lab& lab) {
     c.require = read_thresholds(r, "require");
     c.expect = read_thresholds(r, "expect");
     if (c.require.empty()) r.fail("require", "a check needs at least one threshold (e.g. ssim_min)");
+    c.accept = r.strings("accept");
+    check_variants(lab, r, "accept", c.accept);
+    for (auto& name : c.accept) {
+      const VariantSpec* v = lab.find_variant(name);
+      if (c.exercise != "all" && v->exercise != c.exercise)
+        r.fail("accept", fmt::format("variant '{}' replaces exercise {}, not this check's {}: a check accepts only "
+                                     "variants of what it grades",
+                                     name, v->exercise, c.exercise));
+    }
     for (auto& other : lab.checks)
       if (other.name == c.name) r.fail("name", fmt::format("check '{}' is defined twice", c.name));
     lab.checks.push_back(c);
+  });
+}
+
+void read_mistakes(TableReader& top, Lab& lab) {
+  std::vector<std::string> check_names;
+  for (auto& c : lab.checks) check_names.push_back(c.name);
+  for_each_array_table(top, "mistakes", [&](TableReader& r) {
+    MistakeSpec m;
+    m.line = r.line();
+    m.name = r.str("name", {}, true);
+    // The name is a folder: mistakes/<name>/.
+    if (m.name.empty() || m.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+      r.fail("name", "must be lower-case letters, digits and _ (it names the folder mistakes/<name>/)");
+    for (auto& other : lab.mistakes)
+      if (other.name == m.name) r.fail("name", fmt::format("mistake '{}' is defined twice", m.name));
+    m.exercise = r.str("exercise", {}, true);
+    const ExerciseSpec* e = lab.find_exercise(m.exercise);
+    if (!e)
+      r.fail("exercise",
+             fmt::format("no exercise named '{}'{}", m.exercise, did_you_mean(m.exercise, exercise_names(lab))));
+    m.file = lab.dir / "mistakes" / m.name / e->file;
+    if (!fs::is_regular_file(m.file))
+      r.fail("name", fmt::format("no file {}: a mistake is the reference's {} with the mistake in it, kept there",
+                                 m.file.string(), e->file));
+    m.text = r.str("text", {}, true);
+    if (m.text.empty()) r.fail("text", "must say what the mistake is and why it is wrong");
+    m.checks = r.strings("checks");
+    for (auto& name : m.checks) {
+      auto it = std::find_if(lab.checks.begin(), lab.checks.end(), [&](const CheckSpec& c) { return c.name == name; });
+      if (it == lab.checks.end())
+        r.fail("checks", fmt::format("no check named '{}'{}", name, did_you_mean(name, check_names)));
+      if (it->exercise != "all" && it->exercise != m.exercise)
+        r.fail("checks", fmt::format("check '{}' grades exercise {}, which this mistake ({}) does not touch", name,
+                                     it->exercise, m.exercise));
+    }
+    lab.mistakes.push_back(m);
   });
 }
 

@@ -78,6 +78,11 @@ void read_lab_table(TableReader& top, Lab& lab) {
   auto cc = r.numbers("clear_color", 4, 4, {0, 0, 0, 1});
   lab.clear_color = {cc[0], cc[1], cc[2], cc[3]};
   r.node("description");
+  lab.hints = r.str("hints", "diagnosis");
+  if (lab.hints != "none" && lab.hints != "diagnosis" && lab.hints != "full")
+    r.fail("hints", fmt::format("'{}' is not a hint level: use \"none\" (the verdict only), \"diagnosis\" (also "
+                                "the known mistake it looks like) or \"full\" (also the check's hint)",
+                                lab.hints));
   for (const std::string& name : r.strings("shared_declarations")) {
     const fs::path path(name);
     if (path.is_absolute() || path.has_parent_path() || !fs::is_regular_file(lab.dir / path))

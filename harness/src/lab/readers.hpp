@@ -24,6 +24,7 @@ void read_random_views(TableReader& top, Lab& lab);     // [random_views]
 void read_exercises(TableReader& top, Lab& lab);        // [[exercises]]
 void read_variants(TableReader& top, Lab& lab);         // [[variants]]
 void read_checks(TableReader& top, Lab& lab);           // [[checks]]
+void read_mistakes(TableReader& top, Lab& lab);         // [[mistakes]] (after the checks they name)
 // read_studies.cpp
 void read_showcases(TableReader& top, Lab& lab);        // [[showcase]]
 void read_sweeps(TableReader& top, Lab& lab);           // [[sweeps]]
