@@ -32,6 +32,7 @@ struct GradeArgs {
   bool showcases = false, sweeps = false;
   double budget_s = 0;
   std::vector<std::string> check_globs, exercise_globs;
+  std::string hints;
   bool quiet = false;
   std::optional<double> fail_under;
   bool csv_bom = false;
@@ -174,6 +175,10 @@ void add_grade_verb(CLI::App& app, int& exit_code) {
                   "time budget of the submission in seconds: past it, the checks left are `timeout` (default: none)")
       ->check(seconds_validator());
   cmd->add_flag("-q,--quiet", args->quiet, "no progress on stderr");
+  cmd->add_option("--hints", args->hints,
+                  "what a failing check discloses, for every lab: none, diagnosis (the known mistake it looks "
+                  "like) or full (also the formula hint); default: each lab's [lab] hints")
+      ->check(CLI::IsMember({"none", "diagnosis", "full"}));
   cmd->add_option("--fail-under", args->fail_under, "exit 1 when the total score is below SCORE (CI gating)")
       ->check(CLI::Validator(
           [](std::string& text) -> std::string {
@@ -206,6 +211,7 @@ void add_grade_verb(CLI::App& app, int& exit_code) {
     o.budget_s = args->budget_s;
     o.check_globs = args->check_globs;
     o.exercise_globs = args->exercise_globs;
+    o.hints = args->hints;
     auto progress = std::make_shared<ProgressPrinter>();
     if (!args->quiet) o.progress = [progress](const GradeProgress& p) { (*progress)(p); };
     nlohmann::json result;

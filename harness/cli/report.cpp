@@ -39,6 +39,7 @@ struct ReportArgs {
   double timeout_s = 10.0;
   std::size_t memory_mb = 4096;
   double budget_s = 0;  // per submission, 0 = none
+  std::string hints;    // "" = each lab's [lab] hints
   bool no_plots = false;
   bool quiet = false;  // no progress lines (one per submission); warnings and errors still shown
   bool csv_bom = false;
@@ -209,6 +210,7 @@ int run_report(const ReportArgs& args) {
       options.grade.render_timeout_s = args.timeout_s;
       options.grade.worker_memory_mb = args.memory_mb;
       options.grade.budget_s = args.budget_s;
+      options.grade.hints = args.hints;
       options.data_dir = fs::path(args.out_dir) / "data";
       options.name = names[i];
       const auto t0 = Clock::now();
@@ -288,6 +290,10 @@ void add_report_verb(CLI::App& app, int& exit_code) {
   cmd->add_option("--budget", args->budget_s,
                   "wall-clock budget of each submission in seconds: past it, its remaining checks are timeout "
                   "(default 0 = none)");
+  cmd->add_option("--hints", args->hints,
+                  "what a failing check discloses: none, diagnosis (the known mistake) or full (also the formula "
+                  "hint); default: each lab's [lab] hints")
+      ->check(CLI::IsMember({"none", "diagnosis", "full"}));
   cmd->add_option("--jobs", args->jobs, "submissions graded at the same time (default 2)");
   cmd->add_flag("--quiet", args->quiet, "no progress line per submission (warnings and errors are still printed)");
   cmd->add_flag("--csv-bom", args->csv_bom, "start gradebook.csv with a UTF-8 byte order mark (Excel then shows accents)");

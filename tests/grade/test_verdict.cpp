@@ -81,7 +81,9 @@ int main() {
   image.require.nan_max = 2;
   EXPECT(evaluate(image, ref, nan).reason.find("NaN") == std::string::npos, "nan_max = 2 allows two");
 
-  // A check: the worst status, points = share passing, the first problem named, hint on a fail.
+  // A check: the worst status, points = share passing, the first FAILING view named (the bug was
+  // quoting view b, which only warned, against its warning threshold); the hint is added by the
+  // check grader as the lab's `hints` says, not here.
   CheckSpec check;
   check.points = 3;
   check.hint = "Normalise the normal.";
@@ -89,7 +91,7 @@ int main() {
                                          view("c", Status::fail, "SSIM 0.5 < 0.98")});
   EXPECT(mixed.status == Status::fail && std::abs(mixed.points - 2.0) < 1e-12, "{} {}", to_string(mixed.status),
          mixed.points);
-  EXPECT(mixed.message == "1/3 views fail — b: SSIM 0.991 < 0.995. Hint: Normalise the normal.", "'{}'", mixed.message);
+  EXPECT(mixed.message == "1/3 views fail — c: SSIM 0.5 < 0.98", "'{}'", mixed.message);
   CheckVerdict warn = summarize(check, {view("a", Status::pass, ""), view("b", Status::warn, "close")});
   EXPECT(warn.status == Status::warn && warn.points == 3 && warn.message == "passes, close to the limit (b: close)",
          "'{}'", warn.message);

@@ -1,23 +1,38 @@
-# Lab-level proof: reference full marks, templates lower, every mutant loses exactly its check,
-# every equivalent rewrite of the reference keeps full marks.
+# Lab-level proof (tests/lab/check_lab.py): the reference full marks and no blind uniform, the
+# templates lose points on every check, every known mistake ([[mistakes]] in lab.toml) loses
+# points where it says and is named by the diagnosis, every equivalent rewrite keeps full marks.
+# The mistakes run one test per exercise, so ctest -j spreads them over the cores.
 file(GLOB SHADELAB_LAB_DIRS LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/labs/*)
 foreach(lab_dir ${SHADELAB_LAB_DIRS})
   if(NOT EXISTS ${lab_dir}/lab.toml)
     continue()
   endif()
   get_filename_component(lab ${lab_dir} NAME)
-  foreach(what reference template mutants equivalents)
-    if(what STREQUAL "mutants" AND NOT EXISTS ${PROJECT_SOURCE_DIR}/tests/mutants/${lab})
-      continue()
-    endif()
-    if(what STREQUAL "equivalents" AND NOT EXISTS ${PROJECT_SOURCE_DIR}/tests/equivalents/${lab})
-      continue()
-    endif()
-    add_test(NAME lab.${lab}.${what}
-             COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_lab.py $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR}
-                     ${lab} ${CMAKE_CURRENT_BINARY_DIR}/work/${lab}/${what} ${what})
-    set_tests_properties(lab.${lab}.${what} PROPERTIES LABELS lab TIMEOUT 600)
+  set(_modes reference template)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/tests/equivalents/${lab})
+    list(APPEND _modes equivalents)
+  endif()
+  # One test per exercise that has known mistakes (read from lab.toml at configure time).
+  file(READ ${lab_dir}/lab.toml _toml)
+  string(REGEX MATCHALL "\\[\\[mistakes\\]\\][^[]*exercise = \"[a-z0-9_]+\"" _entries "${_toml}")
+  set(_exercises "")
+  foreach(entry ${_entries})
+    string(REGEX REPLACE ".*exercise = \"([a-z0-9_]+)\"" "\\1" _ex "${entry}")
+    list(APPEND _exercises ${_ex})
   endforeach()
+  list(REMOVE_DUPLICATES _exercises)
+  foreach(ex ${_exercises})
+    list(APPEND _modes "mistakes:${ex}")
+  endforeach()
+  foreach(what ${_modes})
+    string(REPLACE ":" "." _name "${what}")
+    string(REPLACE ":" "_" _dir "${what}")
+    add_test(NAME lab.${lab}.${_name}
+             COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_lab.py $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR}
+                     ${lab} ${CMAKE_CURRENT_BINARY_DIR}/work/${lab}/${_dir} ${what})
+    set_tests_properties(lab.${lab}.${_name} PROPERTIES LABELS lab TIMEOUT 900)
+  endforeach()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${lab_dir}/lab.toml)
 endforeach()
 
 add_test(NAME lab.parallax.offset_sweep

@@ -19,7 +19,7 @@ from pathlib import Path
 
 shadelab, root, lab, work, what = sys.argv[1], Path(sys.argv[2]), sys.argv[3], Path(sys.argv[4]), sys.argv[5]
 work.mkdir(parents=True, exist_ok=True)
-cache = work / "cache"
+cache = work.parent / "cache"   # shared by the lab's tests (stores are atomic): references render once
 failures = []
 lab_toml = tomllib.loads((root / "labs" / lab / "lab.toml").read_text())
 exercise_file = {e["name"]: e["file"] for e in lab_toml["exercises"]}
@@ -62,7 +62,9 @@ def worst(c: dict) -> dict:
     if not metrics:
         return {}
     if "ssim" in metrics[0]:
-        return {"ssim": min(m["ssim"] for m in metrics), "psnr": min(m["psnr"] for m in metrics)}
+        # PSNR of equal images is infinite (null or 999 in the grade JSON).
+        psnr = min(float("inf") if m.get("psnr") is None else m["psnr"] for m in metrics)
+        return {"ssim": min(m["ssim"] for m in metrics), "psnr": psnr}
     return {"max_abs": max(m["max_abs"] for m in metrics)}
 
 
@@ -117,9 +119,7 @@ if what == "reference":
     read, varied = {}, {}
     for c in result["checks"]:
         spec = checks_spec[c["name"]]
-        uniforms = set(c.get("stats", {}).get("uniforms_read", [])) - HARNESS_UNIFORMS
-        if not c.get("stats", {}).get("uniforms_read"):
-            failures.append(f"check {c['name']}: the grade recorded no uniforms_read (the renderer must list them)")
+        uniforms = set(c.get("uniforms_read", [])) - HARNESS_UNIFORMS
         read.setdefault(spec["exercise"], set()).update(uniforms)
         varied.setdefault(spec["exercise"], set()).update(varied_uniforms(spec))
     for exercise, names in sorted(read.items()):

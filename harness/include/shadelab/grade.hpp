@@ -42,7 +42,8 @@ struct GradeOptions {
   bool sweeps = false;                        // also run the lab's [[sweeps]]
   double budget_s = 0;                        // wall-clock budget of the whole submission; 0 = none
   std::vector<std::string> check_globs;       // fnmatch globs on check names (any matches); empty = all
-  std::vector<std::string> exercise_globs;    // fnmatch globs on checks' exercises ("all" included); empty = all
+  std::vector<std::string> exercise_globs;
+  std::string hints;                          // none | diagnosis | full; "" = each lab's [lab] hints    // fnmatch globs on checks' exercises ("all" included); empty = all
   std::function<void(const GradeProgress&)> progress;  // called as each check starts and ends; may be empty
 };
 

@@ -61,6 +61,13 @@ struct ViewResult {
   std::optional<ViewImages> images;  // when the grade wrote images
 };
 
+// The known mistake a failing check looks like ([[mistakes]] in lab.toml), and what finding it cost.
+struct CheckDiagnosis {
+  std::string mistake, exercise, text;  // empty mistake: compared, none matched
+  int compared = 0;                     // view comparisons with mistakes' renders
+  double ms = 0;                        // wall time of the diagnosis (mistake renders, cached, and metrics)
+};
+
 struct CheckResult {
   std::string name, exercise;
   Status status = Status::pass;
@@ -70,6 +77,9 @@ struct CheckResult {
   std::vector<CheckDiagnostic> diagnostics;
   std::vector<ViewResult> views;
   RenderStats stats;  // all zero for a check refused before rendering
+  std::optional<CheckDiagnosis> diagnosis;  // a failing check compared with the known mistakes
+  std::string accepted_variant;             // passes against this accepted [[variants]] entry, not the reference
+  std::vector<std::string> uniforms_read;   // value uniforms the submission's renders set (blind-spot test)
 };
 
 struct ShowcaseStep {

@@ -35,8 +35,9 @@ std::string broken_threshold(const Thresholds& thresholds, const std::map<std::s
 Status status_of(RenderOutcome outcome);
 
 // A check's status, points and message from its views: the worst status; points = the share of
-// views that pass or warn; the message names how many views fail and the first problem, and adds
-// the check's hint on a plain fail (a timeout or a crash needs the loop or the memory fixed first).
+// views that pass or warn; the message names how many views fail and the first failing view (the
+// first warning view when the check only warns). What else a failing check's message discloses
+// (the known mistake it looks like, the hint) is the lab's `hints` (shadelab/diagnose.hpp).
 struct CheckVerdict {
   Status status = Status::pass;
   double points = 0;

@@ -14,6 +14,7 @@
 
 #include "grade/lab_grader.hpp"
 #include "grade/submission_run.hpp"
+#include "shadelab/diagnose.hpp"
 #include "shadelab/error.hpp"
 #include "shadelab/text.hpp"
 
@@ -65,6 +66,8 @@ GradeResult grade_submission(const GradeOptions& options) {
       throw InputError(
           fmt::format("no lab named '{}' (known: {})", n, fmt::format("{}", fmt::join(list_labs(root / "labs"), ", "))),
           root / "labs");
+  if (!options.hints.empty() && !parse_hint_level(options.hints))
+    throw InputError(fmt::format("'{}' is not a hint level: use none, diagnosis or full", printable(options.hints)));
   if (!std::isfinite(options.budget_s) || options.budget_s < 0)
     throw InputError(
         fmt::format("the time budget must be a finite number of seconds >= 0 (0 = none), not {}", options.budget_s));

@@ -95,21 +95,22 @@ Status status_of(RenderOutcome o) {
 CheckVerdict summarize(const CheckSpec& check, const std::vector<ViewResult>& views) {
   CheckVerdict v;
   int passed = 0;
-  std::string first_problem;  // the first view that does not simply pass
+  // A failing check quotes its first failing view (against the threshold it failed), never a
+  // view that only warned; a check that only warns quotes its first warning view.
+  std::string first_failure, first_warning;
   for (const ViewResult& view : views) {
     v.status = worse(v.status, view.status);
     if (passes(view.status)) ++passed;
-    if (view.status != Status::pass && first_problem.empty())
-      first_problem = fmt::format("{}: {}", view.name, view.message);
+    std::string& slot = passes(view.status) ? first_warning : first_failure;
+    if (view.status != Status::pass && slot.empty()) slot = fmt::format("{}: {}", view.name, view.message);
   }
+  const std::string& first_problem = v.status == Status::warn ? first_warning : first_failure;
   const std::size_t n = views.size();
   v.points = n ? check.points * passed / double(n) : 0.0;
   if (v.status == Status::warn) {
     v.message = fmt::format("passes, close to the limit ({})", first_problem);
   } else if (v.status != Status::pass) {
     v.message = fmt::format("{}/{} views fail — {}", n - std::size_t(passed), n, first_problem);
-    // The hint is about the maths; a timeout or a crash needs the loop or the memory fixed first.
-    if (!check.hint.empty() && v.status == Status::fail) v.message += ". Hint: " + check.hint;
   }
   return v;
 }

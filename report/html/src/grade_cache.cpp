@@ -27,6 +27,7 @@ json cache_key(const GradeOptions& grade) {
           {"timeout_s", grade.render_timeout_s},
           {"memory_mb", grade.worker_memory_mb},
           {"budget_s", grade.budget_s},
+          {"hints", grade.hints},
           {"content", content_fingerprint({grade.submission, grade.root / "labs", grade.root / "reference"})}};
 }
 
