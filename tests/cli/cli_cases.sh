@@ -24,16 +24,30 @@ case $case in
     [ "$(json_get "$work/ref.json" "d['score'] == d['max_score'] == 2.0")" = True ] || fail "reference must score 2/2"
     [ "$(json_get "$work/ref.json" "d['schema']")" = shadelab.grade/1 ] || fail "schema" ;;
   template_scores_low)
-    run "$shadelab" grade --root "$root" --submission "$root/student" --cache "$cache" --json "$work/student.json"
+    # The formula hint only with --hints full (the lab's default, diagnosis, keeps it hidden).
+    run "$shadelab" grade --root "$root" --submission "$root/student" --cache "$cache" --json "$work/student.json" --hints full
     expect_rc 0
     [ "$(json_get "$work/student.json" "d['labs'][0]['checks'][0]['status']")" = fail ] || fail "template must fail"
     [ "$(json_get "$work/student.json" "d['score']")" = 0.0 ] || fail "template must score 0"
-    expect_text "Hint: Multiply the checker texel by the tint." ;;
+    expect_text "Hint: Multiply the checker texel by the tint."
+    run "$shadelab" grade --root "$root" --submission "$root/student" --cache "$cache"
+    expect_rc 0
+    expect_text "views fail"
+    if grep -qF "Hint:" <<<"$out"; then fail "the default (hints = diagnosis) must not print the formula hint"; fi ;;
   wrong_colour_loses_points)
+    # A known mistake ([[mistakes]] tint_forgotten in the tiny lab) is named; --hints none hides it.
     run "$shadelab" grade --root "$root" --submission "$fixtures/submissions/wrong_colour" --cache "$cache" --json "$work/w.json"
     expect_rc 0
     [ "$(json_get "$work/w.json" "d['score']")" = 0.0 ] || fail "forgetting the tint must lose the points"
-    expect_text "SSIM" ;;
+    expect_text "SSIM"
+    expect_text "Looks like: the checker is drawn without the tint"
+    [ "$(json_get "$work/w.json" "d['labs'][0]['checks'][0]['diagnosis']['mistake']")" = tint_forgotten ] || fail "diagnosis in the JSON"
+    run "$shadelab" grade --root "$root" --submission "$fixtures/submissions/wrong_colour" --cache "$cache" --json "$work/n.json" --hints none
+    expect_rc 0
+    if grep -qF "Looks like" <<<"$out"; then fail "--hints none must not name the mistake"; fi
+    [ "$(json_get "$work/n.json" "'diagnosis' in d['labs'][0]['checks'][0]")" = False ] || fail "no diagnosis with --hints none"
+    run "$shadelab" grade --root "$root" --submission "$fixtures/submissions/wrong_colour" --cache "$cache" --hints some
+    expect_rc 2; expect_text "--hints" ;;
   syntax_error_located)
     run "$shadelab" grade --root "$root" --submission "$fixtures/submissions/syntax_error" --cache "$cache" --json "$work/s.json"
     expect_rc 0

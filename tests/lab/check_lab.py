@@ -5,6 +5,7 @@
                an exercise's program reads is varied by a check of that exercise (blind spots)
   template     the templates run, lose points on EVERY check, and get no wrong diagnosis
   equivalents  every rewrite in tests/equivalents/<lab>/ keeps full points and gets no diagnosis
+  cover        the fewest mistakes that list every check: each check (whole programs too) loses points
   mistakes[:EXERCISE]  every [[mistakes]] entry (of EXERCISE) loses points on each check it lists
                (default: every check of its exercise), every failing check names it ("looks like")
                and no other, and every check of the exercise loses points for at least one mistake
@@ -168,7 +169,18 @@ elif what == "equivalents":
                 failures.append(f"equivalent {edir.name} {c['name']} must get no diagnosis")
 
 else:
-    if what == "mistakes" or what.startswith("mistakes:"):
+    if what == "cover":
+        # The fewest mistakes that together list every check (the first in lab.toml order for each
+        # check not yet covered): the fast proof that every check can fail and names its mistake.
+        names, covered = [], set()
+        for n, c in checks_spec.items():
+            if n not in covered:
+                m = next((m for m in mistakes.values() if n in mistake_targets(m)), None)
+                if m and m["name"] not in names:
+                    names.append(m["name"])
+                    covered |= set(mistake_targets(m))
+        exercise = ""
+    elif what == "mistakes" or what.startswith("mistakes:"):
         exercise = what.partition(":")[2]
         names = [n for n, m in mistakes.items() if not exercise or m["exercise"] == exercise]
         if not names:
@@ -187,8 +199,10 @@ else:
         if [f.name for f in files] != [exercise_file[m["exercise"]]]:
             failures.append(f"{name}: {folder} must hold exactly {exercise_file[m['exercise']]}")
             continue
-        # Only its exercise's checks and the whole programs can see it (isolation does the rest).
-        checks = checks_of(grade(overlay(files, name), name, ["--exercise", m["exercise"], "--exercise", "all"]))
+        # Only its exercise's checks and the whole programs can see it (isolation does the rest);
+        # the checks it lists are graded (where it must lose points and be named).
+        only = [a for t in sorted(targets) for a in ("--check", t)]
+        checks = checks_of(grade(overlay(files, name), name, only))
         print(f"-- {name}")
         for cname, c in checks.items():
             print("   " + summary(c))
@@ -202,10 +216,11 @@ else:
                 failures.append(f"{name}: {cname} fails and must say 'looks like {name}', got {got or 'no diagnosis'}")
             if c["status"] != "fail" and got:
                 failures.append(f"{name}: {cname} does not fail but names {got}")
-    if what == "mistakes" or exercise:
+    if what in ("mistakes", "cover") or exercise:
         for cname, c in checks_spec.items():
-            if (not exercise or c["exercise"] == exercise) and c["exercise"] != "all" and cname not in caught:
-                failures.append(f"check {cname}: no known mistake of its exercise loses points on it")
+            if (not exercise or c["exercise"] == exercise) and (c["exercise"] != "all" or what == "cover") \
+                    and cname not in caught:
+                failures.append(f"check {cname}: no known mistake loses points on it")
 
 (work / "summary.json").write_text(json.dumps(summary_out, indent=1))
 for f in failures:
