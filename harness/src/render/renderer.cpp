@@ -432,28 +432,19 @@ RenderResult Renderer::render(const RenderJob& job) {
         const TextureSpec& spec = it->second;
         std::vector<int> needed;
         if (!spec.layers_uniform.empty()) {
-          // Animated arrays: only the two frames the current time blends between.
-          auto gen = texture_generators().find(spec.request.generator);
-          int layers = gen != texture_generators().end() ? gen->second.layers : 1;
-          // The shader sees the uniform as a float: round it the same way before picking frames.
+          // Animated arrays: every layer is uploaded, not only the two frames the time selects. A
+          // shader may read any layer (a frame index that runs past the loop, a wrong frame rate),
+          // and a layer this worker never uploaded would hold whatever the memory held: the same
+          // submission would render differently on two workers. The generated layers are cached
+          // on disk, so this costs one generation per cache and one upload per worker.
           if (values.contains(spec.layers_uniform) && !values[spec.layers_uniform].is_number())
             throw InputError(fmt::format("[textures.{}] takes its layers from '{}', which must be a number", spec.name,
                                          spec.layers_uniform),
                              lab.toml_file);
-          double t = values.contains(spec.layers_uniform) ? double(values[spec.layers_uniform].get<float>()) : 0.0;
-          double rate = spec.layers_rate;
-          if (!spec.layers_rate_uniform.empty()) {
-            const auto& r = values[spec.layers_rate_uniform];
-            if (!r.is_number())
-              throw InputError(fmt::format("[textures.{}] takes its frame rate from '{}', which must be a number",
-                                           spec.name, spec.layers_rate_uniform),
-                               lab.toml_file);
-            rate = double(r.get<float>());
-          }
-          double f = std::fmod(double(float(t * rate)), double(layers));
-          if (f < 0) f += layers;
-          int i0 = int(std::floor(f)) % layers;
-          needed = {i0, (i0 + 1) % layers};
+          if (!spec.layers_rate_uniform.empty() && !values[spec.layers_rate_uniform].is_number())
+            throw InputError(fmt::format("[textures.{}] takes its frame rate from '{}', which must be a number",
+                                         spec.name, spec.layers_rate_uniform),
+                             lab.toml_file);
         }
         auto t0 = Clock::now();
         // Select the unit first: uploading binds the texture, which must not displace the
