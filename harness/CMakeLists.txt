@@ -7,7 +7,7 @@
 # A module is one folder under src/ with its public header in include/shadelab/; a new .cpp in a
 # module is picked up by the glob, a new module is one word in one of the lists below.
 set(SHADELAB_CORE_MODULES util error lifecycle lab assets image metrics shader_source worker views results
-    study grade)
+    study diagnose grade)
 set(SHADELAB_GL_MODULES context render)
 set(SHADELAB_VIEWER_MODULES viewer)
 # For tests/layering: the folders that must stay GL-free.

@@ -394,6 +394,9 @@ RenderResult Renderer::draw(const RenderJob& job) {
 
   double compile_ms = 0, textures_ms = 0;
   int generated = 0;
+  // The active value uniforms the lab gives (not the camera's, the light's or a sampler): what a
+  // test of the checks' blind spots compares with the uniforms the checks vary.
+  std::vector<std::string> uniforms_read;
   std::vector<const CompiledProgram*> programs;
   for (auto* d : draws) {
     const CompiledProgram& p = s.program(job, lab, *d, compile_ms);
@@ -453,7 +456,10 @@ RenderResult Renderer::draw(const RenderJob& job) {
       else if (name == "u_light_world") v3(job.light_position);
       else if (name == "u_light_object") v3(light_object);
       else if (name == "u_light_color") v3(lab.light_color);
-      else if (name == "u_time" && !values.contains("u_time")) glUniform1f(loc, time);
+      else if (name == "u_time" && !values.contains("u_time")) {
+        glUniform1f(loc, time);
+        uniforms_read.push_back(name);  // a time is a value a check can vary
+      }
       else if (name == "u_resolution") glUniform2f(loc, float(job.width), float(job.height));
       else if (is_sampler(type)) {
         auto it = lab.textures.find(name);
@@ -464,28 +470,19 @@ RenderResult Renderer::draw(const RenderJob& job) {
         const TextureSpec& spec = it->second;
         std::vector<int> needed;
         if (!spec.layers_uniform.empty()) {
-          // Animated arrays: only the two frames the current time blends between.
-          auto gen = texture_generators().find(spec.request.generator);
-          int layers = gen != texture_generators().end() ? gen->second.layers : 1;
-          // The shader sees the uniform as a float: round it the same way before picking frames.
+          // Animated arrays: every layer is uploaded, not only the two frames the time selects. A
+          // shader may read any layer (a frame index that runs past the loop, a wrong frame rate),
+          // and a layer this worker never uploaded would hold whatever the memory held: the same
+          // submission would render differently on two workers. The generated layers are cached
+          // on disk, so this costs one generation per cache and one upload per worker.
           if (values.contains(spec.layers_uniform) && !values[spec.layers_uniform].is_number())
             throw InputError(fmt::format("[textures.{}] takes its layers from '{}', which must be a number", spec.name,
                                          spec.layers_uniform),
                              lab.toml_file);
-          double t = values.contains(spec.layers_uniform) ? double(values[spec.layers_uniform].get<float>()) : 0.0;
-          double rate = spec.layers_rate;
-          if (!spec.layers_rate_uniform.empty()) {
-            const auto& r = values[spec.layers_rate_uniform];
-            if (!r.is_number())
-              throw InputError(fmt::format("[textures.{}] takes its frame rate from '{}', which must be a number",
-                                           spec.name, spec.layers_rate_uniform),
-                               lab.toml_file);
-            rate = double(r.get<float>());
-          }
-          double f = std::fmod(double(float(t * rate)), double(layers));
-          if (f < 0) f += layers;
-          int i0 = int(std::floor(f)) % layers;
-          needed = {i0, (i0 + 1) % layers};
+          if (!spec.layers_rate_uniform.empty() && !values[spec.layers_rate_uniform].is_number())
+            throw InputError(fmt::format("[textures.{}] takes its frame rate from '{}', which must be a number",
+                                         spec.name, spec.layers_rate_uniform),
+                             lab.toml_file);
         }
         auto t0 = Clock::now();
         // Select the unit first: uploading binds the texture, which must not displace the
@@ -501,6 +498,8 @@ RenderResult Renderer::draw(const RenderJob& job) {
         glBindTexture(tex.target, tex.id);
         glUniform1i(loc, unit++);
       } else if (values.contains(name)) {
+        if (std::find(uniforms_read.begin(), uniforms_read.end(), name) == uniforms_read.end())
+          uniforms_read.push_back(name);
         if (!set_uniform_json(loc, type, values[name]))
           throw InputError(fmt::format("uniform '{}' has a GLSL type that its value {} in lab.toml does not fit", name,
                                        values[name].dump()),
@@ -539,7 +538,8 @@ RenderResult Renderer::draw(const RenderJob& job) {
                   {"textures_ms", textures_ms},
                   {"draw_ms", draw_ms},
                   {"total_ms", ms_since(t_start)},
-                  {"textures_generated", generated}};
+                  {"textures_generated", generated},
+                  {"uniforms_read", uniforms_read}};
   return result;
 }
 
