@@ -63,3 +63,10 @@ add_cli_cases(cli.class class_scale_cases.sh fixtures ${CLASS_SCALE_CASES})
 # class gradebook as CSV; compare's idiff-like exit codes (0 pass, 1 warn, 2 fail, 4 bad input).
 set(EXPORT_CASES junit_pass_fail junit_timeout junit_crash gradescope gradebook compare_exit_codes)
 add_cli_cases(cli.export export_cases.sh project ${EXPORT_CASES})
+
+# `shadelab mutate` (issue 8): on the tiny lab with tests/fixtures/mutate/colour.glsl as its
+# reference, mutants killed, surviving, equivalent and stillborn where the fixture says they are;
+# the cap; bad input; the report's section. And one real exercise whose checks kill every mutant (slow).
+add_cli_cases(cli.mutate mutate_cases.sh fixtures tiny_verdicts max_mutants bad_input report_section)
+add_cli_cases(cli.mutate mutate_cases.sh project parallax_uv_all_killed)
+set_tests_properties(cli.mutate.parallax_uv_all_killed PROPERTIES LABELS "cli;slow" TIMEOUT 600)
