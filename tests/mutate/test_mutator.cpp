@@ -138,11 +138,14 @@ int main() {
         "  return c * d * smoothstep(0.0, 0.5, t) * step(0.5, t);\n"
         "}\n";
     auto ms = generate_mutants(src);
-    EXPECT_MUTANT(ms, "call_drop", "vec3 n = (a + b);");
+    EXPECT_MUTANT(ms, "call_drop", "vec3 n = a + b;");
     EXPECT_MUTANT(ms, "call_drop", "float d = dot(n, b) * clamp(t, 0.0, 1.0) * abs(t);");
     EXPECT_MUTANT(ms, "call_drop", "float d = max(0.0, dot(n, b)) * t * abs(t);");
     EXPECT_MUTANT(ms, "call_drop", "float d = max(0.0, dot(n, b)) * clamp(t, 0.0, 1.0) * t;");
     EXPECT_MUTANT(ms, "call_drop", "return c * d * t * step(0.5, t);");
+    // Inside a product, a kept sum keeps its parentheses: 2.0 * (a + b), not 2.0 * a + b.
+    auto products = generate_mutants("float g(float a, float b) {\n  return 2.0 * abs(a + b);\n}\n");
+    EXPECT_MUTANT(products, "call_drop", "return 2.0 * (a + b);");
     EXPECT_MUTANT(ms, "arg_swap", "vec3 c = mix(b, a, t) + textureGrad(s, uv, dFdx(uv), dFdy(uv)).rgb * textureLod(s, uv, 2.0).x;");
     EXPECT_MUTANT(ms, "arg_swap", "return c * d * smoothstep(0.5, 0.0, t) * step(0.5, t);");
     EXPECT_MUTANT(ms, "arg_swap", "return c * d * smoothstep(0.0, 0.5, t) * step(t, 0.5);");

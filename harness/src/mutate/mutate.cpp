@@ -328,6 +328,12 @@ private:
                       (match_[args[keep].second] != npos && text(args[keep].second) == ")" &&
                        (match_[args[keep].second] == args[keep].first ||
                         match_[args[keep].second] == args[keep].first + 1));
+        // Nor does a call that is a whole expression: `return clamp(e, 0.0, 1.0);` -> `return e;`.
+        const std::string_view before_call = k > 0 ? text(k - 1) : std::string_view(";");
+        const std::string_view after_call = text(close + 1);
+        if ((before_call == "return" || before_call == "=" || before_call == "(" || before_call == ",") &&
+            (after_call == ";" || after_call == ")" || after_call == ","))
+          simple = true;
         if (!simple) {
           // A swizzle or member chain (a.b.c) needs no parentheses either.
           simple = true;
