@@ -31,6 +31,7 @@ struct ReportArgs {
   std::vector<std::string> submissions;
   std::vector<std::string> class_dirs;
   std::vector<std::string> grade_jsons;
+  std::vector<std::string> mutate_jsons;  // `shadelab mutate --json` results shown on the report
   std::vector<std::string> labs;
   std::string out_dir = "report/out";
   std::string root = ".";
@@ -137,8 +138,12 @@ int run_report(const ReportArgs& args) {
   inputs.insert(inputs.end(), args.submissions.begin(), args.submissions.end());
   inputs.insert(inputs.end(), args.class_dirs.begin(), args.class_dirs.end());
   inputs.insert(inputs.end(), args.grade_jsons.begin(), args.grade_jsons.end());
+  inputs.insert(inputs.end(), args.mutate_jsons.begin(), args.mutate_jsons.end());
   if (args.submissions.empty() && args.class_dirs.empty() && args.grade_jsons.empty()) inputs.push_back("student");
   check_outputs({{"-o", args.out_dir, true}}, inputs);
+  // Read before any grading: a wrong file costs nothing.
+  std::vector<nlohmann::json> mutations;
+  for (const auto& file : args.mutate_jsons) mutations.push_back(report::load_mutate_json(file));
   std::vector<std::string> warnings;
   std::vector<ClassMember> members;
   for (const auto& dir : args.submissions) members.push_back({dir, ""});
@@ -254,6 +259,7 @@ int run_report(const ReportArgs& args) {
   options.plots = !args.no_plots;
   options.log = &std::cout;
   options.warnings = warnings;
+  options.mutations = mutations;
   report::ReportSummary summary = report::write_report(results, options);
   const fs::path gradebook_file = fs::path(args.out_dir) / "gradebook.csv";
   write_text_atomically(gradebook_file, class_gradebook_csv(gradebook, args.csv_bom));
@@ -274,6 +280,9 @@ void add_report_verb(CLI::App& app, int& exit_code) {
   cmd->add_option("--class", args->class_dirs, "folder with one submission folder per student (repeatable)");
   cmd->add_option("--grade-json", args->grade_jsons,
                   "a saved grade result (shadelab grade --json --images) to report without grading (repeatable)");
+  cmd->add_option("--mutate-json", args->mutate_jsons,
+                  "a `shadelab mutate --json` result: its scores on index.html, its mutants on mutation.html, "
+                  "which quotes the reference (repeatable)");
   cmd->add_option("--lab", args->labs, "lab to report (repeatable; default: every lab)")->check(lab_name_validator());
   cmd->add_option("-o,--out", args->out_dir, "output folder: index.html, submissions/, data/ (default report/out)");
   cmd->add_option("--seed", args->seed, "seed of the random views (default 1)")->check(unsigned_validator());

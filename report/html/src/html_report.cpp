@@ -13,10 +13,12 @@
 #include <sstream>
 
 #include "html_text.hpp"
+#include "mutation_section.hpp"
 #include "plots.hpp"
 #include "process.hpp"
 #include "shadelab/error.hpp"
 #include "shadelab/image.hpp"
+#include "shadelab/mutate.hpp"
 #include "shadelab/report.hpp"
 
 #include <unistd.h>
@@ -132,6 +134,9 @@ img.zoom { cursor:zoom-in; }
 .compare .stack { position:relative; width:384px; height:384px; padding:0; }
 .compare .stack img { position:absolute; inset:0; width:384px; height:384px; image-rendering:pixelated; }
 .compare input[type=range] { width:240px; vertical-align:middle; }
+pre.diff { margin:8px 0 2px; padding:6px 10px; background:var(--paper); border:1px solid var(--line);
+  overflow-x:auto; font-size:13px; } pre.diff del { color:#b42318; text-decoration:none; }
+pre.diff ins { color:#067647; text-decoration:none; }
 footer { color:var(--muted); font-size:12px; margin-top:40px; text-align:center; }
 )CSS";
 
@@ -218,6 +223,7 @@ struct Context {
   std::vector<std::string> notes;
   std::vector<std::string> warnings;  // the class page's (or the only page's) extra notes
   std::string generated_at;
+  std::string index_sections;  // the index page's last sections (the mutation summary); empty elsewhere
 };
 
 fs::path image_path(const SubmissionResult& submission, const json& relative) {
@@ -482,6 +488,16 @@ std::string page_end(const Context& context) {
                      escape_markup(context.generated_at), page_script);
 }
 
+// The instructor's page of `shadelab mutate` results: it quotes lines of the reference.
+std::string mutation_page(const std::vector<json>& runs, const Context& context) {
+  std::string html = page_start("shadelab — mutation testing of the checks");
+  html += "<header class=\"top\"><div class=\"inner\"><div><h1>shadelab — mutation testing of the checks</h1>"
+          "<div class=\"sub\">the instructor's page: the mutants are lines of the reference · "
+          "<a href=\"index.html\">report</a></div></div></div></header><main>";
+  html += mutation_sections_html(runs);
+  return html + page_end(context);
+}
+
 std::map<std::string, int> status_counts(const json& grade) {
   std::map<std::string, int> counts;
   for (const auto& lab : grade.value("labs", json::array()))
@@ -645,6 +661,7 @@ std::string submission_page(const SubmissionResult& submission, const Submission
     for (const auto& check : lab.value("checks", json::array())) write_check(page, submission, lab, check);
     page.html += "</section></section>";
   }
+  page.html += context.index_sections;
   page.html += page_end(context);
   return page.html;
 }
@@ -834,6 +851,7 @@ std::string class_page(const std::vector<SubmissionResult>& submissions, const s
     page.html += "</section>";
   }
   page.html += class_table_script;
+  page.html += context.index_sections;
   page.html += page_end(context);
   return page.html;
 }
@@ -884,6 +902,23 @@ SubmissionResult load_grade_json(const fs::path& grade_json, std::string name) {
   return result;
 }
 
+json load_mutate_json(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError("cannot read this mutation result (write it with shadelab mutate LAB --json FILE)", file);
+  json j;
+  try {
+    in >> j;
+  } catch (const json::exception& e) {
+    throw InputError(fmt::format("not JSON ({}): give a file written by shadelab mutate --json", e.what()), file);
+  }
+  if (!j.is_object() || j.value("schema", "") != kMutateSchema)
+    throw InputError(fmt::format("not a mutation result (schema {} expected): give a file written by shadelab mutate "
+                                 "--json",
+                                 kMutateSchema),
+                     file);
+  return j;
+}
+
 ReportSummary write_report(const std::vector<SubmissionResult>& submissions, const ReportOptions& options) {
   if (submissions.empty()) throw InputError("nothing to report: give at least one submission");
   std::ostream& log = options.log ? *options.log : std::cerr;
@@ -921,7 +956,16 @@ ReportSummary write_report(const std::vector<SubmissionResult>& submissions, con
   summary.notes = context.notes;
   summary.plots_requested = plots.requested();
   summary.plots_made = plots.made();
+  // Mutation results: scores on the index, the mutants (they quote the reference) on their own page.
+  std::string index_sections;
+  if (!options.mutations.empty()) {
+    const fs::path page = out_dir / "mutation.html";
+    write_text_atomically(page, mutation_page(options.mutations, context));
+    summary.pages.push_back(page);
+    index_sections = mutation_summary_html(options.mutations, "mutation.html");
+  }
   if (submissions.size() == 1) {
+    context.index_sections = index_sections;
     write_text_atomically(summary.index, submission_page(submissions[0], submission_plots[0], context, ""));
     summary.pages.push_back(summary.index);
     return summary;
@@ -933,6 +977,7 @@ ReportSummary write_report(const std::vector<SubmissionResult>& submissions, con
                                                 " · <a href=\"../index.html\">class page</a>"));
     summary.pages.push_back(page);
   }
+  context.index_sections = index_sections;
   write_text_atomically(summary.index, class_page(submissions, page_names, class_plots, context));
   summary.pages.push_back(summary.index);
   return summary;

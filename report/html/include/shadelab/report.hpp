@@ -32,7 +32,13 @@ struct ReportOptions {
   std::ostream* log = nullptr;                   // one-line notes (Xvfb started, ...); null: std::cerr
   std::vector<std::string> warnings;             // about the inputs (class folder quirks, ungraded
                                                  // folders): shown on the class page, or the only page
+  // `shadelab mutate` results ("shadelab.mutate/1"): their scores on index.html, their mutants on
+  // mutation.html (which quotes the reference: the instructor's page).
+  std::vector<nlohmann::json> mutations;
 };
+
+// Reads a `shadelab mutate --json` result; throws InputError naming the file when it is not one.
+nlohmann::json load_mutate_json(const std::filesystem::path& file);
 
 // What was written, and what went wrong on the way (also shown in the pages).
 struct ReportSummary {
