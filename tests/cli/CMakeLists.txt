@@ -64,6 +64,11 @@ add_cli_cases(cli.class class_scale_cases.sh fixtures ${CLASS_SCALE_CASES})
 set(EXPORT_CASES junit_pass_fail junit_timeout junit_crash gradescope gradebook compare_exit_codes)
 add_cli_cases(cli.export export_cases.sh project ${EXPORT_CASES})
 
+# Uniform names (issue 7): a misspelt one on the command line or in lab.toml is exit 2 with the
+# file, the line and the nearest valid name; the bundled labs still load.
+add_cli_cases(cli.uniforms uniform_cases.sh project set_typo sweep_axis_typo check_params_typo random_params_typo
+              step_params_typo real_labs_load)
+
 # `shadelab mutate` (issue 8): on the tiny lab with tests/fixtures/mutate/colour.glsl as its
 # reference, mutants killed, surviving, equivalent and stillborn where the fixture says they are;
 # the cap; bad input; the report's section. And one real exercise whose checks kill every mutant (slow).
