@@ -44,7 +44,7 @@ case $case in
     grade_edited
     expect_rc 2; expect_text "lab.toml:$line: 'params' in [[checks]]: 'height_scal'"; expect_text "did you mean 'height_scale'?" ;;
   random_params_typo)
-    line=$(edited_parallax 'params = { height_scale = [0.03, 0.08] }' 'params = { height = [0.03, 0.08] }') || exit 1
+    line=$(edited_parallax 'params = { height_scale = [0.03, 0.08],' 'params = { height = [0.03, 0.08],') || exit 1
     grade_edited
     expect_rc 2; expect_text "lab.toml:$line: 'params' in [random_views]"; expect_text "'height'" ;;
   step_params_typo)
