@@ -30,7 +30,7 @@ const float PI = 3.14159265;
 // 0 (fixed views): the grids below. Random views give it a seed ([random_views] seeds): PROBE 2
 // and 3 then draw every input per pixel instead (directions over the sphere, the eye above the
 // surface, lengths 0.2..4, PROBE 2's material and light colour too), so a function tuned to the
-// fixed grids gains nothing. PROBE 1's only input, uv, is already covered whole by its grid.
+// fixed grids gains nothing. PROBE 1 reads a random window of the maps at full detail.
 uniform float probe_seed;
 
 // pcg3d (Jarzynski & Olano, "Hash Functions for GPU Rendering", 2020): integer arithmetic only,
@@ -65,7 +65,18 @@ vec3 probe_direction(float angle, float lift, float length) {
 
 void main() {
 #if PROBE == 1
-  vec3 value = blend_albedo(v_grid, label_decal, brushed_metal, rust, blend_map);
+  // Random views: a random window of the maps at one texel per pixel (the grid sees the whole
+  // square at one pixel per 8 texels), so the decal's offset and mirroring are read at full detail.
+  // The window overlaps the label patch (u 0.045..0.255, v 0.33..0.57: lab.toml's label_decal and
+  // blend_map), where a decal mistake shows; elsewhere the decal's weight is 0.
+  vec2 uv = v_grid;
+  if (probe_seed > 0.0) {
+    vec2 r = vec2(probe_hash(uvec3(0u, 0u, uint(probe_seed) * 8u + 7u)).xy) / 4294967295.0;
+    vec2 size = vec2(64.0) / vec2(textureSize(blend_map, 0));
+    vec2 window = mix(vec2(0.045, 0.33) - 0.3 * size, vec2(0.255, 0.57) - 0.7 * size, r);
+    uv = window + (floor(gl_FragCoord.xy) + 0.5) / vec2(textureSize(blend_map, 0));
+  }
+  vec3 value = blend_albedo(uv, label_decal, brushed_metal, rust, blend_map);
 #elif PROBE == 2
   // Light elevation from -15 to 195 degrees: below the horizon at both ends (no highlight there).
   // View from 10 to 170 degrees, always above the surface.

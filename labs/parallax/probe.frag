@@ -4,6 +4,9 @@
 // the top row has view_dir.z = cos(89.9 deg) = 0.0017; column i is the azimuth 360 deg * i / columns.
 // PROBE 1: parallax_uv (exercise 2); PROBE 2: parallax_uv_limited (exercise 3); PROBE 3:
 // tangent_space_normal (exercise 1) on a window of the normal map (see main).
+// PROBE 4-9 read the brick maps themselves (a march over a constant height tells little):
+// 4 parallax_mapped_normal (rgb = the normal), 5 steep, 6 POM, 7 relief, 8 cone stepping (the
+// offset, as above), 9 relief_shadow (rgb = the shadow factor, the direction is the light's).
 // The height map is a constant texture (h = probe_height everywhere), so the numbers depend
 // only on the formula: rgba = (F(offset.x), F(offset.y), F(|offset|), 1), F(x) = sign(x) log2(1 + |x|).
 // F is the identity to first order for the small offsets and a relative measure for the huge
@@ -32,6 +35,22 @@ layout(location = 0) out vec4 frag_color;
 #elif PROBE == 3
 #include "normal_map.glsl"
 uniform sampler2D normal_map;
+#elif PROBE == 4
+#include "normal_map.glsl"
+#include "parallax_limited.glsl"
+#include "parallax_normal.glsl"
+uniform sampler2D normal_map;
+#elif PROBE == 5
+#include "steep_parallax.glsl"
+#elif PROBE == 6
+#include "parallax_occlusion.glsl"
+#elif PROBE == 7
+#include "relief_mapping.glsl"
+#elif PROBE == 8
+#include "cone_stepping.glsl"
+uniform sampler2D cone_map;
+#elif PROBE == 9
+#include "relief_shadow.glsl"
 #endif
 
 float probe_compress(float x) { return sign(x) * log2(1.0 + abs(x)); }
@@ -54,6 +73,14 @@ vec2 probe_offset(vec2 base_uv, vec3 view_dir, sampler2D map) {
   return parallax_uv(base_uv, view_dir, height_scale, map) - base_uv;
 #elif PROBE == 2
   return parallax_uv_limited(base_uv, view_dir, height_scale, map) - base_uv;
+#elif PROBE == 5
+  return parallax_uv_steep(base_uv, view_dir, height_scale, map) - base_uv;
+#elif PROBE == 6
+  return parallax_uv_occlusion(base_uv, view_dir, height_scale, map) - base_uv;
+#elif PROBE == 7
+  return relief_uv(base_uv, view_dir, height_scale, map) - base_uv;
+#elif PROBE == 8
+  return cone_step_uv(base_uv, view_dir, height_scale, map, cone_map) - base_uv;
 #else
   return vec2(0.0);
 #endif
@@ -69,6 +96,29 @@ void main() {
   return;
 #endif
   vec2 cell = floor(gl_FragCoord.xy);
+#if PROBE >= 4
+  // The brick maps at one texel per pixel, a window at the corner (fixed view) or anywhere
+  // (random views), and a direction per pixel: the grid of directions, or random ones. Up to 80
+  // degrees only: further down a march skips whole bricks between layers, and its answer turns
+  // on the last bit of a height (equivalent writings would disagree).
+  bool random_inputs = probe_seed > 0.0;
+  vec2 window = random_inputs ? probe_random(vec2(0.0), 1u).xy : vec2(0.0);
+  vec2 map_uv = window + (cell + 0.5) / vec2(textureSize(height_map, 0));
+  vec3 r = probe_random(cell, 0u);
+  float march_polar = radians(80.0) * (random_inputs ? r.x : cell.y / max(u_resolution.y - 1.0, 1.0));
+  float march_azimuth = radians(360.0) * (random_inputs ? r.y : cell.x / u_resolution.x);
+  vec3 dir = vec3(sin(march_polar) * cos(march_azimuth), sin(march_polar) * sin(march_azimuth), cos(march_polar));
+#if PROBE == 4
+  frag_color = vec4(parallax_mapped_normal(normal_map, height_map, map_uv, dir, height_scale), 1.0);
+#elif PROBE == 9
+  float shadow = relief_shadow(map_uv, dFdx(map_uv), dFdy(map_uv), dir, height_scale, height_map);
+  frag_color = vec4(vec3(shadow), 1.0);
+#else
+  vec2 march = probe_offset(map_uv, dir, height_map);
+  frag_color = vec4(probe_compress(march.x), probe_compress(march.y), probe_compress(length(march)), 1.0);
+#endif
+  return;
+#endif
   float polar = radians(89.9) * cell.y / max(u_resolution.y - 1.0, 1.0);
   float azimuth = radians(360.0) * cell.x / u_resolution.x;
   vec2 offset;

@@ -66,7 +66,10 @@ def worst(c: dict) -> dict:
         # PSNR of equal images is infinite: null in the grade JSON.
         psnr = min(float("inf") if m.get("psnr") is None else m["psnr"] for m in metrics)
         return {"ssim": min(m["ssim"] for m in metrics), "psnr": psnr}
-    return {"max_abs": max(m["max_abs"] for m in metrics)}
+    out = {"max_abs": max(m["max_abs"] for m in metrics)}
+    if all(m.get("over_tolerance") is not None for m in metrics):
+        out["over_tolerance"] = max(m["over_tolerance"] for m in metrics)
+    return out
 
 
 def summary(c: dict) -> str:

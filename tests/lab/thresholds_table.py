@@ -25,8 +25,13 @@ named = total = 0
 for c in spec["checks"]:
     name, req = c["name"], c["require"]
     values = c.get("compare") == "values"
-    key = "max_abs" if values else "ssim"
-    need = f"max abs ≤ {req['max_abs_max']:g}" if values else f"SSIM ≥ {req['ssim_min']:g}, PSNR ≥ {req['psnr_min']:g}"
+    # A values check bounds either the largest difference or the share of texels over a tolerance.
+    share = values and "over_tolerance_max" in req
+    key = ("over_tolerance" if share else "max_abs") if values else "ssim"
+    if share:
+        need = f"≤ {req['over_tolerance_max']:g} of texels off by > {req.get('tolerance', 0.01):g}"
+    else:
+        need = f"max abs ≤ {req['max_abs_max']:g}" if values else f"SSIM ≥ {req['ssim_min']:g}, PSNR ≥ {req['psnr_min']:g}"
     goods = {**merged.get("equivalents", {}).get(name, {}), **merged.get("reference", {}).get(name, {})}
     bads = {n: r for n, r in merged.get("mistakes", {}).get(name, {}).items() if r["points"] < r["max_points"] - 1e-9}
     for n, r in merged.get("mistakes", {}).get(name, {}).items():
@@ -43,7 +48,7 @@ for c in spec["checks"]:
     if values:
         good = max(goods.items(), key=lambda kv: metric(kv[1]), default=None)
         bad = min(bads.items(), key=lambda kv: metric(kv[1]), default=None)
-        thr = req["max_abs_max"]
+        thr = req["over_tolerance_max" if share else "max_abs_max"]
         gm = f"{thr / max(metric(good[1]), 1e-12):.3g}× below" if good else "—"
         bm = f"{metric(bad[1]) / thr:.3g}× above" if bad else "—"
         gtxt = f"{good[0]}: {metric(good[1]):.3g}" if good else "—"
