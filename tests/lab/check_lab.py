@@ -66,7 +66,8 @@ def worst(c: dict) -> dict:
         # PSNR of equal images is infinite: null in the grade JSON.
         psnr = min(float("inf") if m.get("psnr") is None else m["psnr"] for m in metrics)
         return {"ssim": min(m["ssim"] for m in metrics), "psnr": psnr}
-    out = {"max_abs": max(m["max_abs"] for m in metrics)}
+    # A view with NaN has no max |error| (null in the grade JSON): the worst there is.
+    out = {"max_abs": max(float("inf") if m.get("max_abs") is None else m["max_abs"] for m in metrics)}
     if all(m.get("over_tolerance") is not None for m in metrics):
         out["over_tolerance"] = max(m["over_tolerance"] for m in metrics)
     return out
