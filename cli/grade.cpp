@@ -34,6 +34,7 @@ struct GradeArgs {
   double budget_s = 0;
   std::vector<std::string> check_globs, exercise_globs;
   std::string hints;
+  std::string lang;  // "" = each lab's [lab] lang
   bool quiet = false;
   std::optional<double> fail_under;
   bool csv_bom = false;
@@ -78,27 +79,39 @@ private:
   bool live_ = false, shown_ = false;
 };
 
+// Each lab's table in its language; the total in the first lab's.
+// Columns are counted in characters, not bytes ("échec").
+std::size_t utf8_width(const std::string& s) {
+  std::size_t n = 0;
+  for (unsigned char c : s) n += (c & 0xC0) != 0x80;
+  return n;
+}
+
 void print_table(const GradeResult& result) {
   bool tty = colours_allowed(1);
   // Everything printed from the result goes through printable(): a student's bytes cannot
   // erase or forge lines of the table (the result holds them escaped already; this is for any other).
-  auto colour = [&](Status s) {
-    if (!tty) return std::string(to_string(s));
+  auto colour = [&](Status s, Lang lang) {
+    if (!tty) return status_text(s, lang);
     fmt::terminal_color c = s == Status::pass   ? fmt::terminal_color::green
                             : s == Status::warn ? fmt::terminal_color::yellow
                             : s == Status::skip ? fmt::terminal_color::white
                                                 : fmt::terminal_color::red;
-    return fmt::format(fmt::fg(c), "{}", to_string(s));
+    return fmt::format(fmt::fg(c), "{}", status_text(s, lang));
   };
   double bonus = 0;
+  const Lang total_lang = result.labs.empty() ? Lang::en : result.labs.front().lang;
   for (auto& lab : result.labs) {
+    const Lang lang = lab.lang;
     fmt::print("\n{} — {}   {:.2f} / {:.2f}\n", printable(lab.lab), printable(lab.title), lab.score, lab.max_score);
-    fmt::print("  {:<28} {:<8} {:>11}  {}\n", "check", "status", "points", "message");
+    fmt::print("  {:<28} {:<8} {:>11}  {}\n", tr(lang, Msg::table_check), tr(lang, Msg::table_status),
+               tr(lang, Msg::table_points), tr(lang, Msg::table_message));
     std::set<std::string> shown_diagnostics;
     for (auto& c : lab.checks) {
       if (c.bonus) bonus += c.points;
-      const std::string st = to_string(c.status);
-      std::string pad(st.size() < 8 ? 8 - st.size() : 0, ' ');
+      const std::string st = status_text(c.status, lang);
+      const std::size_t width = utf8_width(st);
+      std::string pad(width < 8 ? 8 - width : 0, ' ');
       // A compile error repeats under every check of its exercise (and in each message, which
       // quotes the first diagnostic): its lines are shown once, under the first check.
       std::string message = printable(c.message);
@@ -108,22 +121,22 @@ void print_table(const GradeResult& result) {
       if (!c.diagnostics.empty()) {
         std::string quoted = printable(c.diagnostics[0].diagnostic.format());
         if (std::size_t at = message.find(quoted); at != std::string::npos) {
-          message.replace(at, quoted.size(), repeated ? "does not compile (same compile error as above)"
-                                                      : "does not compile (below)");
+          message.replace(at, quoted.size(),
+                          tr(lang, repeated ? Msg::compile_error_same : Msg::compile_error_below));
           noted = repeated;
         }
       }
-      fmt::print("  {:<28} {}{} {:>5.2f}/{:<5.2f}{} {}\n", printable(c.name), colour(c.status), pad, c.points,
+      fmt::print("  {:<28} {}{} {:>5.2f}/{:<5.2f}{} {}\n", printable(c.name), colour(c.status, lang), pad, c.points,
                  c.max_points, c.bonus ? "+" : " ", message);
-      if (repeated && !noted) fmt::print("      (same compile error as above)\n");
+      if (repeated && !noted) fmt::print("      {}\n", tr(lang, Msg::compile_error_same_line));
       if (!c.diagnostics.empty() && !repeated) {
         shown_diagnostics.insert(key);
         for (auto& d : c.diagnostics) fmt::print("      {}\n", printable(d.display_text()));
       }
     }
   }
-  fmt::print("\nscore {:.2f} / {:.2f}", result.score, result.max_score);
-  if (bonus > 0) fmt::print("  (of which {:.2f} from bonus checks, marked +)", bonus);
+  fmt::print("\n{}", tr(total_lang, Msg::table_score, result.score, result.max_score));
+  if (bonus > 0) fmt::print("{}", tr(total_lang, Msg::table_bonus, bonus));
   fmt::print("\n");
 }
 
@@ -173,6 +186,7 @@ void add_grade_verb(CLI::App& app, int& exit_code) {
                               worker_memory_floor_mb()))
       ->check(memory_validator());
   add_backend_option(cmd, args->backend);
+  add_lang_option(cmd, args->lang);
   cmd->add_option("--check", args->check_globs, "grade only the checks whose name matches GLOB (fnmatch; repeatable)");
   cmd->add_option("--exercise", args->exercise_globs,
                   "grade only the checks of the exercises matching GLOB (fnmatch; repeatable; 'all' = whole-program checks)");
@@ -223,6 +237,7 @@ void add_grade_verb(CLI::App& app, int& exit_code) {
     o.exercise_globs = args->exercise_globs;
     o.render_cache = !args->no_render_cache;
     o.hints = args->hints;
+    if (!args->lang.empty()) o.lang = parse_lang(args->lang);
     auto progress = std::make_shared<ProgressPrinter>();
     if (!args->quiet) o.progress = [progress](const GradeProgress& p) { (*progress)(p); };
     GradeResult result;

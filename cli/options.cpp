@@ -166,6 +166,13 @@ std::filesystem::path lab_submission_dir(const std::string& submission, const st
   return dir;
 }
 
+void add_lang_option(CLI::App* verb, std::string& lang) {
+  verb->add_option("--lang", lang,
+                   "language of the student-facing text (titles, hints, check messages): en or fr; default: each "
+                   "lab's [lab] lang")
+      ->check(CLI::IsMember({"en", "fr"}));
+}
+
 void add_backend_option(CLI::App* verb, std::string& backend) {
   verb->add_option("--backend", backend,
                    fmt::format("GL platform of the renders: {} (default osmesa; egl for a GPU, or for Mesa >= 25.1, "

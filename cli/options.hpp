@@ -22,6 +22,8 @@ CLI::Validator size_validator();
 // --backend osmesa|egl: the GL platform of the render workers (grade, render, report, bench,
 // stress). One option so every verb spells and checks it alike.
 void add_backend_option(CLI::App* verb, std::string& backend);
+// --lang en|fr: the language of student-facing text (grade, report, view); "" = each lab's [lab] lang.
+void add_lang_option(CLI::App* verb, std::string& lang);
 
 // --submission DIR of a one-lab verb (bench, stress): DIR/<lab>, absolute; empty when DIR is.
 // Throws InputError when that folder is missing.

@@ -3,6 +3,7 @@
 // the class gradebook DIR/gradebook.csv.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -43,6 +44,7 @@ struct ReportArgs {
   std::string backend = "osmesa";
   double budget_s = 0;  // per submission, 0 = none
   std::string hints;    // "" = each lab's [lab] hints
+  std::string lang;     // "" = the first lab's [lab] lang
   bool no_plots = false;
   bool quiet = false;  // no progress lines (one per submission); warnings and errors still shown
   bool csv_bom = false;
@@ -65,6 +67,16 @@ std::vector<std::string> lab_names(const ReportArgs& args) {
   for (const auto& entry : fs::directory_iterator(fs::path(args.root) / "labs", error))
     if (entry.is_directory() && fs::exists(entry.path() / "lab.toml")) names.push_back(entry.path().filename().string());
   return names;
+}
+
+// One language per page: --lang, else the [lab] lang of the first lab graded (sorted by name), and
+// the submissions are graded in it too, so that titles and messages match the headings.
+Lang report_lang(const ReportArgs& args) {
+  if (!args.lang.empty()) return parse_lang(args.lang).value_or(Lang::en);
+  std::vector<std::string> labs = lab_names(args);
+  std::sort(labs.begin(), labs.end());
+  if (labs.empty() || !fs::exists(fs::path(args.root) / "labs" / labs.front() / "lab.toml")) return Lang::en;
+  return load_lab(fs::path(args.root) / "labs" / labs.front()).lang;  // a bad lab.toml is exit 2 here already
 }
 
 bool holds_a_lab(const fs::path& dir, const std::vector<std::string>& labs) {
@@ -138,6 +150,7 @@ int run_report(const ReportArgs& args) {
   // Before any grading: -o inside a class folder would add a "student" to it, inside a
   // submission or labs/ it would change what is graded.
   std::vector<fs::path> inputs = {fs::path(args.root) / "labs", fs::path(args.root) / "reference"};
+  const Lang lang = report_lang(args);
   inputs.insert(inputs.end(), args.submissions.begin(), args.submissions.end());
   inputs.insert(inputs.end(), args.class_dirs.begin(), args.class_dirs.end());
   inputs.insert(inputs.end(), args.grade_jsons.begin(), args.grade_jsons.end());
@@ -221,6 +234,7 @@ int run_report(const ReportArgs& args) {
       options.grade.backend = args.backend;
       options.grade.budget_s = args.budget_s;
       options.grade.hints = args.hints;
+      options.grade.lang = lang;
       options.data_dir = fs::path(args.out_dir) / "data";
       options.name = names[i];
       const auto t0 = Clock::now();
@@ -269,6 +283,7 @@ int run_report(const ReportArgs& args) {
   options.log = &std::cout;
   options.warnings = warnings;
   options.mutations = mutations;
+  options.lang = lang;
   report::ReportSummary summary = report::write_report(results, options);
   const fs::path gradebook_file = fs::path(args.out_dir) / "gradebook.csv";
   write_text_atomically(gradebook_file, class_gradebook_csv(gradebook, args.csv_bom));
@@ -302,6 +317,7 @@ void add_report_verb(CLI::App& app, int& exit_code) {
   cmd->add_option("--timeout", args->timeout_s, "wall-clock limit per render in seconds (default 10)")
       ->check(seconds_validator());
   add_backend_option(cmd, args->backend);
+  add_lang_option(cmd, args->lang);
   cmd->add_option("--memory-mb", args->memory_mb,
                   fmt::format("memory limit of each render process (default 4096, at least {} here)",
                               worker_memory_floor_mb()))

@@ -15,6 +15,7 @@ namespace shadelab::cli {
 namespace {
 struct ViewArgs {
   std::string lab, submission = "student", root = ".", cache_dir, script;
+  std::string lang;  // "" = the lab's [lab] lang
   bool reference = false, no_panel = false, hidden = false;
   std::vector<int> size;
   int bench_frames = 0;
@@ -27,6 +28,7 @@ void add_view_verb(CLI::App& app, int& exit_code) {
       "view", "open a window on the lab's program with the submission's functions (keys: H in the window)");
   cmd->add_option("lab", args->lab, "lab name")->required()->check(lab_name_validator());
   cmd->add_option("--submission", args->submission, "folder holding one folder per lab (default: student)");
+  add_lang_option(cmd, args->lang);
   cmd->add_flag("--reference", args->reference, "show the reference's functions only");
   cmd->add_option("--root", args->root, "repository root holding labs/, reference/, student/ (default .)");
   cmd->add_option("--cache", args->cache_dir, "cache folder (default ROOT/.shadelab-cache)");
@@ -53,6 +55,7 @@ void add_view_verb(CLI::App& app, int& exit_code) {
     o.panel = !args->no_panel;
     o.hidden = args->hidden;
     o.bench_frames = args->bench_frames;
+    if (!args->lang.empty()) o.lang = parse_lang(args->lang);
     exit_code = run_viewer(o);
 #else
     (void)exit_code;

@@ -7,7 +7,7 @@
 # A module is one folder under src/ with its public header in include/shadelab/; a new .cpp in a
 # module is picked up by the glob, a new module is one word in one of the lists below.
 # assets/lab_assets: the bundled labs' own texture and mesh generators, part of the assets module.
-set(SHADELAB_CORE_MODULES util error lifecycle lab assets assets/lab_assets image metrics shader_source worker views results
+set(SHADELAB_CORE_MODULES util error messages lifecycle lab assets assets/lab_assets image metrics shader_source worker views results
     study diagnose grade mutate)
 set(SHADELAB_GL_MODULES context render)
 set(SHADELAB_VIEWER_MODULES viewer)

@@ -84,3 +84,6 @@ add_cli_cases(cli.uniforms uniform_cases.sh project set_typo sweep_axis_typo che
 add_cli_cases(cli.mutate mutate_cases.sh fixtures tiny_verdicts max_mutants bad_input report_section)
 add_cli_cases(cli.mutate mutate_cases.sh project parallax_uv_all_killed)
 set_tests_properties(cli.mutate.parallax_uv_all_killed PROPERTIES LABELS "cli;slow" TIMEOUT 600)
+
+# Student-facing text in French and English: --lang and [lab] lang, bad language tables (issue 10).
+add_cli_cases(cli.lang language_cases.sh project known_mistake_fr_en bad_language_table lang_option_values)

@@ -88,18 +88,22 @@ int main() {
   check.points = 3;
   check.hint = "Normalise the normal.";
   CheckVerdict mixed = summarize(check, {view("a", Status::pass, ""), view("b", Status::warn, "SSIM 0.991 < 0.995"),
-                                         view("c", Status::fail, "SSIM 0.5 < 0.98")});
+                                         view("c", Status::fail, "SSIM 0.5 < 0.98")}, Lang::en);
   EXPECT(mixed.status == Status::fail && std::abs(mixed.points - 2.0) < 1e-12, "{} {}", to_string(mixed.status),
          mixed.points);
   EXPECT(mixed.message == "1/3 views fail — c: SSIM 0.5 < 0.98", "'{}'", mixed.message);
-  CheckVerdict warn = summarize(check, {view("a", Status::pass, ""), view("b", Status::warn, "close")});
+  CheckVerdict warn = summarize(check, {view("a", Status::pass, ""), view("b", Status::warn, "close")}, Lang::en);
   EXPECT(warn.status == Status::warn && warn.points == 3 && warn.message == "passes, close to the limit (b: close)",
          "'{}'", warn.message);
   CheckVerdict hung =
-      summarize(check, {view("a", Status::timeout, "timed out"), view("b", Status::timeout, "not rendered")});
+      summarize(check, {view("a", Status::timeout, "timed out"), view("b", Status::timeout, "not rendered")}, Lang::en);
   EXPECT(hung.status == Status::timeout && hung.points == 0 && hung.message == "2/2 views fail — a: timed out",
          "no hint on a timeout: '{}'", hung.message);
-  CheckVerdict pass = summarize(check, {view("a", Status::pass, "")});
+  // The same verdict in French: the catalogue's wording, the view's own reason kept.
+  CheckVerdict mixed_fr = summarize(check, {view("a", Status::pass, ""), view("c", Status::fail, "SSIM 0.5 < 0.98")},
+                                    Lang::fr);
+  EXPECT(mixed_fr.message == "1/2 vues échouent — c: SSIM 0.5 < 0.98", "'{}'", mixed_fr.message);
+  CheckVerdict pass = summarize(check, {view("a", Status::pass, "")}, Lang::en);
   EXPECT(pass.status == Status::pass && pass.points == 3 && pass.message.empty(), "'{}'", pass.message);
 
   // The status scale.

@@ -9,3 +9,9 @@ add_executable(test_uniform_names test_uniform_names.cpp)
 target_link_libraries(test_uniform_names PRIVATE shadelab_core)
 add_test(NAME unit.lab_uniform_names COMMAND test_uniform_names)
 set_tests_properties(unit.lab_uniform_names PROPERTIES LABELS unit)
+
+# The bundled labs' student-facing texts exist in French and English.
+add_executable(test_lab_languages test_lab_languages.cpp)
+target_link_libraries(test_lab_languages PRIVATE shadelab_core)
+add_test(NAME unit.lab_languages COMMAND test_lab_languages)
+set_tests_properties(unit.lab_languages PROPERTIES LABELS unit)

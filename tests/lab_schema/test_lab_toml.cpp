@@ -1,5 +1,6 @@
 // lab.toml errors name the file, the line and the key; a good lab loads with every field.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <filesystem>
 #include <fstream>
@@ -159,6 +160,46 @@ int main() {
   expect_error(base, "random_distance", "polar_deg = [0.0, 60.0]", "polar_deg = [0.0, 60.0]\ndistance = [0.0, 2.0]",
                {"'distance'", "> 0"}, 26);
   EXPECT(lab.views.at("front").line == 21, "a view knows its line in lab.toml: {}", lab.views.at("front").line);
+
+  // Languages: a text is a plain string or a table of the lab's languages, loaded in lab.lang
+  // (or the lang given to load_lab, as --lang does); a bad table is an error at its line.
+  {
+    std::string text = kGood;
+    text.replace(text.find("title = \"Demo\""), 13,
+                 "lang = \"fr\"\nlanguages = [\"en\", \"fr\"]\ntitle = { en = \"Demo\", fr = \"Démo\" }");
+    text.replace(text.find("points = 3.0"), 12, "points = 3.0\nhint = { en = \"Normalise.\", fr = \"Normalisez.\" }");
+    const fs::path dir = make_lab(base, "bilingual", text);
+    Lab fr = load_lab(dir);
+    EXPECT(fr.lang == Lang::fr && fr.title == "Démo" && fr.checks[0].hint == "Normalisez.", "[lab] lang = fr: '{}' '{}'",
+           fr.title, fr.checks[0].hint);
+    EXPECT(fr.languages.size() == 2 && fr.languages[0] == Lang::fr, "the lab's own language first");
+    EXPECT(fr.untranslated.empty(), "every text is a table: {}", fmt::join(fr.untranslated, "; "));
+    Lab en = load_lab(dir, Lang::en);
+    EXPECT(en.lang == Lang::en && en.title == "Demo" && en.checks[0].hint == "Normalise.", "--lang en: '{}' '{}'",
+           en.title, en.checks[0].hint);
+    // A plain string in a lab of two languages loads, and is listed as untranslated with its line.
+    std::string plain = text;
+    plain.replace(plain.find("hint = {"), plain.find("\n", plain.find("hint = {")) - plain.find("hint = {"),
+                  "hint = \"Normalise.\"");
+    Lab p = load_lab(make_lab(base, "plain_in_bilingual", plain));
+    EXPECT(p.untranslated.size() == 1 && p.untranslated[0].find("lab.toml:52: 'hint' in [[checks]]") != std::string::npos,
+           "untranslated: {}", fmt::join(p.untranslated, "; "));
+  }
+  expect_error(base, "lang_unknown", "title = \"Demo\"", "lang = \"de\"\ntitle = \"Demo\"",
+               {"'de' is not a language code", "en, fr"}, 3);
+  expect_error(base, "lang_not_declared", "title = \"Demo\"", "lang = \"fr\"\nlanguages = [\"en\"]\ntitle = \"Demo\"",
+               {"'fr' is not one of [lab] languages", "add it there"}, 3);
+  expect_error(base, "text_missing_language", "title = \"Demo\"",
+               "lang = \"fr\"\nlanguages = [\"en\", \"fr\"]\ntitle = { fr = \"Démo\" }",
+               {"'title' in [lab] has no en text", "languages = [\"fr\", \"en\"]", "title = { en = "}, 5);
+  expect_error(base, "text_unknown_code", "points = 3.0",
+               "points = 3.0\nhint = { en = \"Normalise.\", fr = \"Normalisez.\", de = \"Normalisieren.\" }",
+               {"'de' in 'hint' of [[checks]] is not a language code", "en, fr"}, 50);
+  expect_error(base, "text_undeclared_language", "points = 3.0", "points = 3.0\nhint = { en = \"a\", fr = \"b\" }",
+               {"the lab's languages do not include fr", "[lab] languages"}, 50);
+  expect_error(base, "text_empty", "title = \"Demo\"", "languages = [\"en\", \"fr\"]\ntitle = { en = \"Demo\", fr = \"\" }",
+               {"'title.fr' in [lab] must be a non-empty string"}, 4);
+  expect_error(base, "text_wrong_type", "title = \"Demo\"", "title = 3", {"must be a string or a table of languages"}, 3);
 
   // A missing lab.toml names the folder.
   try {

@@ -47,7 +47,8 @@ void align_nonfinite(Image& a, Image& b);
 
 // The message of a failing check: `verdict` ("3/6 views fail — view: SSIM 0.41 < 0.98"), then
 // what `level` discloses: "looks like: <mistake text>" (diagnosis and full) and the hint (full).
+// In `lang` (the lab's texts are loaded in it already).
 std::string failure_message(const std::string& verdict, const CheckSpec& check, const Diagnosis& diagnosis,
-                            HintLevel level);
+                            HintLevel level, Lang lang);
 
 }  // namespace shadelab

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -46,6 +47,7 @@ struct GradeOptions {
   bool render_cache = true;                   // reuse submission renders made from the same content
   std::vector<std::string> check_globs;       // fnmatch globs on check names (any matches); empty = all
   std::vector<std::string> exercise_globs;
+  std::optional<Lang> lang;                   // student-facing text (--lang); unset = each lab's [lab] lang
   std::string hints;                          // none | diagnosis | full; "" = each lab's [lab] hints    // fnmatch globs on checks' exercises ("all" included); empty = all
   std::function<void(const GradeProgress&)> progress;  // called as each check starts and ends; may be empty
 };

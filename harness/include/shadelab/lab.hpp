@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "shadelab/assets.hpp"
+#include "shadelab/messages.hpp"
 
 namespace shadelab {
 
@@ -189,6 +190,13 @@ struct StressSpec {
 struct Lab {
   std::filesystem::path dir, toml_file;
   std::string name, title;
+  // The language of every student-facing text loaded ([lab] lang, or --lang), and the languages
+  // lab.toml's texts are written in ([lab] languages; lang first).
+  Lang lang = Lang::en;
+  std::vector<Lang> languages{Lang::en};
+  // "file:line: 'key' in [table]" of each plain-string text in a lab of several languages (a
+  // text shown in one language whatever --lang says); tests/lab_schema keeps the bundled labs' empty.
+  std::vector<std::string> untranslated;
   std::array<int, 2> resolution{128, 128};
   glm::vec4 clear_color{0, 0, 0, 1};
   glm::vec3 light_position{1, 1.5f, 2}, light_color{1};
@@ -221,7 +229,8 @@ struct Lab {
 // Parses and validates `lab_dir`/lab.toml. Throws InputError with file, line and key for
 // syntax errors, unknown keys, wrong types, references to undefined meshes/views/exercises, and
 // uniform names that nothing declares.
-Lab load_lab(const std::filesystem::path& lab_dir);
+// Texts ([lab] title, exercise titles, hints, ...) are loaded in `lang`, else the lab's [lab] lang.
+Lab load_lab(const std::filesystem::path& lab_dir, std::optional<Lang> lang = std::nullopt);
 
 // The uniforms a check, view, step, sweep or `--set` may give a value to in `program` (empty: in
 // any program): [uniforms], what the glue declares, and u_time; sorted.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "shadelab/shader_source.hpp"
+#include "shadelab/messages.hpp"
 
 namespace shadelab {
 
@@ -19,6 +20,8 @@ inline constexpr const char* kGradeSchema = "shadelab.grade/2";
 enum class Status { pass, warn, fail, timeout, crash, skip };
 // "pass", "warn", ... as written in JSON, the table and the exports: the one spelling.
 const char* to_string(Status status);
+// The status as a student reads it in `lang` (the grade table, the report); English is to_string's.
+std::string status_text(Status status, Lang lang);
 // The status named `text`; throws InputError for any other text.
 Status status_from_string(const std::string& text);
 // The worse of two statuses (pass < warn < fail < timeout < crash; skip is neutral).
@@ -105,6 +108,7 @@ struct SweepResult {
 
 struct LabResult {
   std::string lab, title;
+  Lang lang = Lang::en;   // of its title and messages; not in the JSON (machine output has no language)
   double score = 0, max_score = 0;
   std::vector<CheckResult> checks;
   std::vector<ShowcaseResult> showcases;

@@ -8,6 +8,7 @@
 
 #include "shadelab/image.hpp"
 #include "shadelab/lab.hpp"
+#include "shadelab/messages.hpp"
 #include "shadelab/render.hpp"
 #include "shadelab/results.hpp"
 
@@ -25,8 +26,9 @@ struct Evaluation {
 // metrics; "values": the raw floats), then against check.require (fail) and check.expect (warn).
 // NaN/Inf in the submission above require.nan_max fail first. `want_flip` computes FLIP even
 // when no threshold needs it; `heatmap`, when given, receives the error map to show.
+// `lang`: the language of the reason (shadelab/messages.hpp).
 Evaluation evaluate(const CheckSpec& check, const Image& reference, const Image& submission, bool want_flip = false,
-                    Image* heatmap = nullptr);
+                    Image* heatmap = nullptr, Lang lang = Lang::en);
 
 // The first threshold of `thresholds` that `metrics` breaks, as "LABEL value < limit"; "" when all hold.
 std::string broken_threshold(const Thresholds& thresholds, const std::map<std::string, double>& metrics);
@@ -43,6 +45,6 @@ struct CheckVerdict {
   double points = 0;
   std::string message;
 };
-CheckVerdict summarize(const CheckSpec& check, const std::vector<ViewResult>& views);
+CheckVerdict summarize(const CheckSpec& check, const std::vector<ViewResult>& views, Lang lang);
 
 }  // namespace shadelab

@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "shadelab/messages.hpp"
+
 namespace shadelab {
 
 struct ViewerOptions {
@@ -19,6 +21,7 @@ struct ViewerOptions {
   bool panel = true;                         // the Dear ImGui parameter panel
   bool hidden = false;                       // no visible window (scripts, benchmarks)
   int bench_frames = 0;                      // > 0: frames per technique key, print frames per second
+  std::optional<Lang> lang;                  // key labels and titles (--lang); unset = the lab's [lab] lang
 };
 
 // Runs the viewer until its window closes or the script ends. Returns the exit code (0, or 1

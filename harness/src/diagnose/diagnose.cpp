@@ -67,14 +67,14 @@ void align_nonfinite(Image& a, Image& b) {
 }
 
 std::string failure_message(const std::string& verdict, const CheckSpec& check, const Diagnosis& diagnosis,
-                            HintLevel level) {
+                            HintLevel level, Lang lang) {
   std::string message = verdict;
   if (level != HintLevel::none && diagnosis.mistake) {
-    message += ". Looks like: " + diagnosis.mistake->text;
+    message += tr(lang, Msg::looks_like, diagnosis.mistake->text);
     // In a whole-program check the student needs to know which of their files it is in.
-    if (check.exercise == "all") message += fmt::format(" (exercise {})", diagnosis.mistake->exercise);
+    if (check.exercise == "all") message += tr(lang, Msg::in_exercise, diagnosis.mistake->exercise);
   }
-  if (level == HintLevel::full && !check.hint.empty()) message += ". Hint: " + check.hint;
+  if (level == HintLevel::full && !check.hint.empty()) message += tr(lang, Msg::hint, check.hint);
   return message;
 }
 

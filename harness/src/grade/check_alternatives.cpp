@@ -80,21 +80,21 @@ void CheckRun::accept_variant(CheckResult& result, const std::vector<RenderResul
       RenderResult r = c_.reference.render_or_throw(
           c_.reference.job(check_.program, check_.defines, views_[i], {name}, res_),
           fmt::format("lab {} variant {} (check {}, view {})", c_.lab.name, name, check_.name, views_[i].name));
-      Evaluation e = evaluate(check_, r.image, submissions[i].image);
+      Evaluation e = evaluate(check_, r.image, submissions[i].image, false, nullptr, c_.lab.lang);
       all = passes(e.status);
       views[i].status = e.status;
       views[i].message = e.reason;
       views[i].metrics = e.metrics;
     }
     if (!all) continue;
-    CheckVerdict verdict = summarize(check_, views);
+    CheckVerdict verdict = summarize(check_, views, c_.lab.lang);
     result.views = views;
     result.status = verdict.status;
     result.points = verdict.points;
     const VariantSpec* v = c_.lab.find_variant(name);
     result.accepted_variant = name;
-    result.message = fmt::format("accepted as {}{}", v && !v->text.empty() ? v->text : name,
-                                 verdict.message.empty() ? "" : "; " + verdict.message);
+    result.message = tr(c_.lab.lang, Msg::accepted_as, v && !v->text.empty() ? v->text : name,
+                        verdict.message.empty() ? "" : "; " + verdict.message);
     return;
   }
 }

@@ -47,6 +47,7 @@ std::string CheckRun::result_key() {
                           {"name", check_.name},
                           {"points", check_.points},
                           {"hints", int(hint_level())},
+                          {"lang", lang_code(c_.lab.lang)},  // the message's language
                           {"require", thresholds_json(check_.require)},
                           {"expect", thresholds_json(check_.expect)}};
   std::string views;

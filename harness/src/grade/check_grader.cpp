@@ -57,12 +57,10 @@ CheckResult CheckRun::run() {
   // A hung program costs one timeout per grade: a check whose program already timed out, or
   // one past the submission's budget, is `timeout` without rendering anything.
   const std::string hang_key = c_.run.hang_key(submission_job(views_[0]));
-  if (c_.run.budget_exhausted()) return not_rendered(c_.run.budget_message());
+  if (c_.run.budget_exhausted()) return not_rendered(c_.run.budget_message(c_.lab.lang));
   if (auto it = c_.run.hung.find(hang_key); it != c_.run.hung.end())
     return not_rendered(
-        fmt::format("not rendered: the same program, with the same files, timed out in {} (an "
-                    "endless loop?)",
-                    it->second));
+        tr(c_.lab.lang, Msg::not_rendered_hung, it->second));
   if (std::string why = calls_a_hung_file(); !why.empty()) return not_rendered(why);
   if (untouched_template()) return not_attempted();
   if (auto cached = cached_result()) return *cached;
@@ -80,7 +78,7 @@ CheckResult CheckRun::run() {
   std::string unrendered_reason;  // why the views after the submission's last were not rendered
   for (const ViewInstance& view : views_) {
     if (c_.run.budget_exhausted()) {
-      unrendered_reason = c_.run.budget_message();
+      unrendered_reason = c_.run.budget_message(c_.lab.lang);
       break;
     }
     RenderJob job = submission_job(view);
@@ -94,7 +92,7 @@ CheckResult CheckRun::run() {
       for (auto& [name, file] : job.exercise_files)
         if (!file.confidential && check_.exercise != "all")
           c_.run.hung_files.emplace(c_.run.file_key(file.path), where);
-      unrendered_reason = fmt::format("not rendered: view {} timed out, and the same program would again", view.name);
+      unrendered_reason = tr(c_.lab.lang, Msg::not_rendered_view_timeout, view.name);
       c_.submission_worker.prestart();  // the killed worker's successor starts while the reference finishes
       break;
     }
@@ -124,7 +122,7 @@ CheckResult CheckRun::run() {
         if (std::find(result.uniforms_read.begin(), result.uniforms_read.end(), u.get<std::string>()) ==
             result.uniforms_read.end())
           result.uniforms_read.push_back(u.get<std::string>());
-  CheckVerdict verdict = summarize(check_, result.views);
+  CheckVerdict verdict = summarize(check_, result.views, c_.lab.lang);
   result.status = verdict.status;
   result.points = verdict.points;
   result.message = verdict.message;
@@ -143,9 +141,9 @@ CheckResult CheckRun::run() {
                                           ? find_mistake(result.diagnosis->mistake)
                                           : nullptr,
                                       0, 0},
-                                     level);
+                                     level, c_.lab.lang);
   } else if (result.status == Status::fail && hint_level() == HintLevel::full && !check_.hint.empty()) {
-    result.message += ". Hint: " + check_.hint;  // a view without an image: the hint still helps
+    result.message += tr(c_.lab.lang, Msg::hint, check_.hint);  // a view without an image: the hint still helps
   }
   store_result(submissions, result);
   return result;
@@ -197,8 +195,7 @@ ViewResult CheckRun::judge(const ViewInstance& view, const RenderResult& ref, co
     // std::bad_alloc: the student's shader ran out of memory, a crash like a killed worker.
     if (sub.outcome == RenderOutcome::internal_error && sub.message.find("bad_alloc") != std::string::npos) {
       v.status = Status::crash;
-      v.message = fmt::format("the render ran out of memory (std::bad_alloc; the memory limit is {} MB)",
-                              c_.options.worker_memory_mb);
+      v.message = tr(c_.lab.lang, Msg::out_of_memory, c_.options.worker_memory_mb);
     }
     if (diagnostics.empty()) diagnostics = sub.diagnostics;
     return v;
@@ -206,7 +203,8 @@ ViewResult CheckRun::judge(const ViewInstance& view, const RenderResult& ref, co
   const fs::path& image_dir = c_.options.image_dir;
   Image heat;
   auto t_metrics = Clock::now();
-  Evaluation e = evaluate(check_, ref.image, sub.image, !image_dir.empty(), image_dir.empty() ? nullptr : &heat);
+  Evaluation e = evaluate(check_, ref.image, sub.image, !image_dir.empty(), image_dir.empty() ? nullptr : &heat,
+                          c_.lab.lang);
   RenderStats cost;
   cost.metrics_ms = std::chrono::duration<double, std::milli>(Clock::now() - t_metrics).count();
   c_.stats.add(cost);
@@ -252,8 +250,7 @@ std::string CheckRun::calls_a_hung_file() {
         for (const auto& f : r.stats["exercises_called"]) called = called || f.get<std::string>() == name;
     }
     if (called)
-      return fmt::format("not rendered: {} timed out in {} (an endless loop?), and this program calls it", name,
-                         hung->second);
+      return tr(c_.lab.lang, Msg::not_rendered_calls_hung, name, hung->second);
   }
   return {};
 }
@@ -261,8 +258,8 @@ std::string CheckRun::calls_a_hung_file() {
 CheckResult CheckRun::not_attempted() const {
   CheckResult r = header();
   r.status = Status::skip;
-  const std::string why = check_.exercise == "all" ? "not attempted: every exercise file is its template, unchanged"
-                                                   : "not attempted: the file is its template, unchanged";
+  const std::string why =
+      tr(c_.lab.lang, check_.exercise == "all" ? Msg::not_attempted_all : Msg::not_attempted_file);
   for (auto& v : views_) r.views.push_back(unrendered_view(v.name, Status::skip, why));
   r.message = why;
   RenderStats skipped;
@@ -276,7 +273,7 @@ CheckResult CheckRun::not_rendered(const std::string& why) const {
   CheckResult r = header();
   r.status = Status::timeout;
   for (auto& v : views_) r.views.push_back(unrendered_view(v.name, Status::timeout, why));
-  r.message = fmt::format("{}/{} views fail — {}", views_.size(), views_.size(), why);
+  r.message = tr(c_.lab.lang, Msg::views_fail, views_.size(), views_.size(), why);
   return r;
 }
 

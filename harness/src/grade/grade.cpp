@@ -85,7 +85,7 @@ GradeResult grade_submission(const GradeOptions& options) {
   // The labs load first: the progress line needs the number of checks, and a --check or
   // --exercise glob that selects nothing is bad input before any render.
   std::vector<Lab> labs_to_grade;
-  for (auto& n : names) labs_to_grade.push_back(load_lab(root / "labs" / n));
+  for (auto& n : names) labs_to_grade.push_back(load_lab(root / "labs" / n, options.lang));
   grading::SubmissionRun run;
   run.budget_s = options.budget_s;
   run.progress = options.progress;

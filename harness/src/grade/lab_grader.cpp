@@ -98,6 +98,7 @@ LabResult grade_lab(const GradeOptions& options, const Lab& lab, const fs::path&
   LabResult out;
   out.lab = lab.name;
   out.title = lab.title;
+  out.lang = lab.lang;
   bool have_folder = fs::is_directory(submission_dir);
   std::string refusal = have_folder
                             ? ""

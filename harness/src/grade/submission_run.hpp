@@ -28,9 +28,8 @@ struct SubmissionRun {
 
   double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
   bool budget_exhausted() const { return budget_s > 0 && elapsed_s() >= budget_s; }
-  std::string budget_message() const {
-    return fmt::format("not rendered: budget exhausted (this submission's time budget, --budget {:g} s, is spent)",
-                       budget_s);
+  std::string budget_message(Lang lang) const {
+    return tr(lang, Msg::budget_spent, budget_s);
   }
 
   // What a render's hang depends on: the program, its defines and the exact files compiled for

@@ -25,7 +25,7 @@ std::string broken_threshold(const Thresholds& t, const std::map<std::string, do
 }
 
 Evaluation evaluate(const CheckSpec& check, const Image& reference, const Image& submission, bool want_flip,
-                    Image* heatmap) {
+                    Image* heatmap, Lang lang) {
   Evaluation e;
   const bool values = check.compare == "values";
   const double tolerance = check.require.tolerance;
@@ -51,10 +51,7 @@ Evaluation evaluate(const CheckSpec& check, const Image& reference, const Image&
   const DifferenceStats& d = raw.difference();
   if (double(d.nan_count + d.inf_count) > check.require.nan_max) {
     e.status = Status::fail;
-    e.reason = fmt::format(
-        "{} NaN and {} Inf values in the output (a division by zero, sqrt or pow of a negative, "
-        "normalize of a zero vector?)",
-        d.nan_count, d.inf_count);
+    e.reason = tr(lang, Msg::nonfinite_values, d.nan_count, d.inf_count);
     return e;
   }
   if (std::string s = broken_threshold(check.require, e.metrics); !s.empty()) {
@@ -76,7 +73,7 @@ Status status_of(RenderOutcome o) {
   }
 }
 
-CheckVerdict summarize(const CheckSpec& check, const std::vector<ViewResult>& views) {
+CheckVerdict summarize(const CheckSpec& check, const std::vector<ViewResult>& views, Lang lang) {
   CheckVerdict v;
   int passed = 0;
   // A failing check quotes its first failing view (against the threshold it failed), never a
@@ -92,9 +89,9 @@ CheckVerdict summarize(const CheckSpec& check, const std::vector<ViewResult>& vi
   const std::size_t n = views.size();
   v.points = n ? check.points * passed / double(n) : 0.0;
   if (v.status == Status::warn) {
-    v.message = fmt::format("passes, close to the limit ({})", first_problem);
+    v.message = tr(lang, Msg::passes_close, first_problem);
   } else if (v.status != Status::pass) {
-    v.message = fmt::format("{}/{} views fail — {}", n - std::size_t(passed), n, first_problem);
+    v.message = tr(lang, Msg::views_fail, n - std::size_t(passed), n, first_problem);
   }
   return v;
 }

@@ -71,6 +71,54 @@ void check_program(const Lab& lab, TableReader& r, const std::string& key, const
     r.fail(key, fmt::format("no [[draws]] has program = \"{}\"{}", program, did_you_mean(program, programs)));
 }
 
+std::string lab_text(TableReader& r, Lab& lab, const std::string& key, std::string fallback, bool required) {
+  const toml::node* n = r.node(key);
+  if (!n) {
+    if (required) r.fail(key, "is required");
+    return fallback;
+  }
+  const std::string example = fmt::format("{} = {{ en = \"…\", fr = \"…\" }}", key);
+  if (auto v = n->value_exact<std::string>()) {
+    if (lab.languages.size() > 1)
+      lab.untranslated.push_back(fmt::format("{}:{}: '{}' in {}", r.file().string(), r.line(key), key, r.where()));
+    return *v;
+  }
+  const toml::table* t = n->as_table();
+  if (!t) r.fail(key, fmt::format("must be a string or a table of languages, e.g. {}", example));
+  std::map<Lang, std::string> texts;
+  for (auto&& [code, value] : *t) {
+    const std::string c(code.str());
+    std::optional<Lang> l = parse_lang(c);
+    if (!l)
+      throw InputError(fmt::format("'{}' in '{}' of {} is not a language code: use one of {}", c, key, r.where(),
+                                   lang_codes()),
+                       r.file(), line_of(value));
+    if (std::find(lab.languages.begin(), lab.languages.end(), *l) == lab.languages.end())
+      throw InputError(fmt::format("'{}' in '{}' of {}: the lab's languages do not include {}; add it to [lab] "
+                                   "languages or remove it",
+                                   c, key, r.where(), c),
+                       r.file(), line_of(value));
+    auto text = value.value_exact<std::string>();
+    if (!text || text->empty())
+      throw InputError(fmt::format("'{}.{}' in {} must be a non-empty string", key, c, r.where()), r.file(),
+                       line_of(value));
+    texts[*l] = *text;
+  }
+  for (Lang l : lab.languages)
+    if (!texts.count(l))
+      throw InputError(fmt::format("'{}' in {} has no {} text: the lab declares languages = [{}]; write {}", key,
+                                   r.where(), lang_code(l), lab_language_list(lab), example),
+                       r.file(), r.line(key));
+  auto it = texts.find(lab.lang);
+  return it != texts.end() ? it->second : texts.at(lab.languages.front());
+}
+
+std::string lab_language_list(const Lab& lab) {
+  std::string out;
+  for (Lang l : lab.languages) out += fmt::format("{}\"{}\"", out.empty() ? "" : ", ", lang_code(l));
+  return out;
+}
+
 void check_variants(const Lab& lab, TableReader& r, const std::string& key, const std::vector<std::string>& names) {
   std::vector<std::string> known;
   for (auto& v : lab.variants) known.push_back(v.name);
@@ -105,7 +153,7 @@ const VariantSpec* Lab::find_variant(const std::string& n) const {
   return nullptr;
 }
 
-Lab load_lab(const fs::path& lab_dir_in) {
+Lab load_lab(const fs::path& lab_dir_in, std::optional<Lang> lang) {
   using namespace lab_detail;
   Lab lab;
   lab.dir = fs::absolute(lab_dir_in).lexically_normal();
@@ -130,7 +178,7 @@ Lab load_lab(const fs::path& lab_dir_in) {
     top.node(table);
   top.finish();
   // The order matters: each table may refer to the tables read before it (readers.hpp).
-  read_lab_table(top, lab);
+  read_lab_table(top, lab, lang);
   read_light(top, lab);
   read_uniforms(top, lab);
   read_meshes(top, lab);

@@ -57,7 +57,7 @@ void read_exercises(TableReader& top, Lab& lab) {
     e.file = r.str("file", {}, true);
     if (fs::path(e.file).has_parent_path())
       r.fail("file", "must be a bare file name (the exercise files sit in the submission's lab folder)");
-    e.title = r.str("title", e.name);
+    e.title = lab_text(r, lab, "title", e.name);
     e.signature = r.str("signature", {}, true);
     if (e.signature.find_first_of("{}#\n") != std::string::npos || e.signature.find('(') == std::string::npos)
       r.fail("signature", "must be one or more function prototypes separated by `;`, e.g. \"vec3 f(vec2 uv)\"");
@@ -75,7 +75,7 @@ void read_variants(TableReader& top, Lab& lab) {
       r.fail("exercise",
              fmt::format("no exercise named '{}'{}", v.exercise, did_you_mean(v.exercise, exercise_names(lab))));
     v.file = lab_path(r, lab.dir, "file", true);
-    v.text = r.str("text");
+    v.text = lab_text(r, lab, "text");
     if (lab.find_variant(v.name)) r.fail("name", fmt::format("variant '{}' is defined twice", v.name));
     lab.variants.push_back(v);
   });
@@ -104,7 +104,7 @@ void read_checks(TableReader& top, Lab& lab) {
     c.points = r.num("points", 1.0);
     if (c.points < 0) r.fail("points", "must be >= 0 (a check cannot take points away)");
     c.bonus = r.boolean("bonus", false);
-    c.hint = r.str("hint");
+    c.hint = lab_text(r, lab, "hint");
     c.require = read_thresholds(r, "require");
     c.expect = read_thresholds(r, "expect");
     if (c.require.empty()) r.fail("require", "a check needs at least one threshold (e.g. ssim_min)");
@@ -144,7 +144,7 @@ void read_mistakes(TableReader& top, Lab& lab) {
     if (!fs::is_regular_file(m.file))
       r.fail("name", fmt::format("no file {}: a mistake is the reference's {} with the mistake in it, kept there",
                                  m.file.string(), e->file));
-    m.text = r.str("text", {}, true);
+    m.text = lab_text(r, lab, "text", {}, true);
     if (m.text.empty()) r.fail("text", "must say what the mistake is and why it is wrong");
     m.checks = r.strings("checks");
     for (auto& name : m.checks) {

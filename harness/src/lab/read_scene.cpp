@@ -68,12 +68,33 @@ void read_layers_from(TableReader& parent, const Lab& lab, TextureSpec& s) {
 
 }  // namespace
 
-void read_lab_table(TableReader& top, Lab& lab) {
+void read_lab_table(TableReader& top, Lab& lab, std::optional<Lang> lang_override) {
   const toml::table* t = top.table("lab");
   if (!t) throw InputError("missing [lab] table (name, title, resolution)", top.file(), 1);
   TableReader r(*t, top.file(), "[lab]");
   lab.name = r.str("name", {}, true);
-  lab.title = r.str("title", lab.name);
+  // The languages first: the title is the first text read in them.
+  const std::string code = r.str("lang", "en");
+  std::optional<Lang> lang = parse_lang(code);
+  if (!lang) r.fail("lang", fmt::format("'{}' is not a language code: use one of {}", code, lang_codes()));
+  lab.languages = {*lang};
+  if (r.node("languages")) {
+    lab.languages.clear();
+    for (const std::string& c : r.strings("languages")) {
+      std::optional<Lang> l = parse_lang(c);
+      if (!l) r.fail("languages", fmt::format("'{}' is not a language code: use one of {}", c, lang_codes()));
+      if (std::find(lab.languages.begin(), lab.languages.end(), *l) != lab.languages.end())
+        r.fail("languages", fmt::format("'{}' is listed twice", c));
+      lab.languages.push_back(*l);
+    }
+    if (std::find(lab.languages.begin(), lab.languages.end(), *lang) == lab.languages.end())
+      r.fail("lang", fmt::format("'{}' is not one of [lab] languages ({}): add it there", code,
+                                 lab_language_list(lab)));
+    // The lab's default language first: a text missing the --lang language falls back to it.
+    std::stable_partition(lab.languages.begin(), lab.languages.end(), [&](Lang l) { return l == *lang; });
+  }
+  lab.lang = lang_override.value_or(*lang);
+  lab.title = lab_text(r, lab, "title", lab.name);
   lab.resolution = read_resolution(r, {128, 128});
   auto cc = r.numbers("clear_color", 4, 4, {0, 0, 0, 1});
   lab.clear_color = {cc[0], cc[1], cc[2], cc[3]};

@@ -18,11 +18,11 @@ namespace lab_detail {
 namespace {
 
 // One render of a study: { label, defines, variants, params }, params being uniforms of `program`.
-RenderStep read_step(const toml::table& t, TableReader& parent, const std::string& where, const Lab& lab,
+RenderStep read_step(const toml::table& t, TableReader& parent, const std::string& where, Lab& lab,
                      const std::string& program) {
   TableReader r(t, parent.file(), where);
   RenderStep step;
-  step.label = r.str("label");
+  step.label = lab_text(r, lab, "label");
   step.defines = r.json_table("defines");
   step.variants = r.strings("variants");
   check_variants(lab, r, "variants", step.variants);
@@ -36,7 +36,7 @@ RenderStep read_step(const toml::table& t, TableReader& parent, const std::strin
 }
 
 // steps = [...] / series = [...]: an array of step tables, at least one.
-std::vector<RenderStep> read_steps(TableReader& r, const std::string& key, const std::string& what, const Lab& lab,
+std::vector<RenderStep> read_steps(TableReader& r, const std::string& key, const std::string& what, Lab& lab,
                                    const std::string& program) {
   const std::string example = "[{ label = \"flat\", defines = { TECHNIQUE = 0 } }]";
   const toml::array* a = r.inline_tables(key, example);
@@ -48,9 +48,9 @@ std::vector<RenderStep> read_steps(TableReader& r, const std::string& key, const
 
 // What showcases and sweeps share: a name and title, and the program and view they render.
 template <class Study>
-void read_render_heading(TableReader& r, const Lab& lab, Study& s) {
+void read_render_heading(TableReader& r, Lab& lab, Study& s) {
   s.name = r.str("name", {}, true);
-  s.title = r.str("title", s.name);
+  s.title = lab_text(r, lab, "title", s.name);
   s.program = r.str("program", "main");
   check_program(lab, r, "program", s.program);
   s.view = r.str("view", {}, true);
@@ -86,7 +86,7 @@ void read_sweeps(TableReader& top, Lab& lab) {
     if (s.compare == "values" && metric->display)
       r.fail("metric", fmt::format("compare = \"values\" takes a metric of raw floats ({}), not a display metric",
                                    metric_names([](const MetricSpec& m) { return !m.display; })));
-    s.y_label = r.str("y_label");
+    s.y_label = lab_text(r, lab, "y_label");
     s.values = r.numbers("values", 1, 1000);
     if (s.values.empty()) r.fail("values", "is required: the axis values to render, e.g. [0.0, 20.0, 40.0]");
     // Without a truth the series are compared with the program's render without defines.

@@ -2,6 +2,7 @@
 // where everything a table refers to is already read: draws before what names a program,
 // views before checks, exercises before variants, the glue's uniforms before any uniform name.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,8 @@
 namespace shadelab::lab_detail {
 
 // read_scene.cpp
-void read_lab_table(TableReader& top, Lab& lab);        // [lab]
+// [lab]; `lang` (--lang) overrides its lang.
+void read_lab_table(TableReader& top, Lab& lab, std::optional<Lang> lang);
 void read_light(TableReader& top, Lab& lab);            // [light]
 void read_uniforms(TableReader& top, Lab& lab);         // [uniforms]
 void read_meshes(TableReader& top, Lab& lab);           // [meshes.<name>]
@@ -56,5 +58,15 @@ void check_uniform_keys(const Lab& lab, const TableReader& r, const std::string&
 // One name, located at `line` of lab.toml; `extra` are further valid names (a sweep's view axes).
 void check_uniform_name_at(const Lab& lab, const std::string& name, const std::string& program,
                            const std::string& origin, int line, const std::vector<std::string>& extra = {});
+
+// Student-facing text (a title, a hint, a mistake's text): a plain string, or a table of the
+// lab's languages { en = "…", fr = "…" } (labs/SCHEMA.md). Returns it in lab.lang (the lab's own
+// first language when the table lacks lab.lang); a plain string in a lab of several languages is
+// kept, and listed in lab.untranslated. An unknown code, a missing language or an empty text fail
+// at their line.
+// '"en", "fr"': the lab's languages, for messages.
+std::string lab_language_list(const Lab& lab);
+std::string lab_text(TableReader& r, Lab& lab, const std::string& key, std::string fallback = {},
+                     bool required = false);
 
 }  // namespace shadelab::lab_detail

@@ -45,6 +45,18 @@ const char* to_string(Status s) {
   return "?";
 }
 
+std::string status_text(Status s, Lang lang) {
+  switch (s) {
+    case Status::pass: return tr(lang, Msg::status_pass);
+    case Status::warn: return tr(lang, Msg::status_warn);
+    case Status::fail: return tr(lang, Msg::status_fail);
+    case Status::timeout: return tr(lang, Msg::status_timeout);
+    case Status::crash: return tr(lang, Msg::status_crash);
+    case Status::skip: return tr(lang, Msg::status_skip);
+  }
+  return "?";
+}
+
 Status status_from_string(const std::string& text) {
   for (Status s : {Status::pass, Status::warn, Status::fail, Status::timeout, Status::crash, Status::skip})
     if (text == to_string(s)) return s;

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <toml++/toml.h>
@@ -191,8 +192,25 @@ ViewerConfig load_viewer_config(const Lab& lab) {
       if (seen.count(k.key))
         r.fail(*key, fmt::format("key '{}' is bound twice (also at line {})", k.key, seen[k.key]));
       seen[k.key] = k.line;
-      if (auto l = kt.get("label"); l && l->is_string()) k.label = l->as_string()->get();
-      else r.fail(e, fmt::format("[[viewer.keys]] '{}' needs a label (the H key list and the panel show it)", k.key));
+      if (auto l = kt.get("label"); l && l->is_string()) {
+        k.label = l->as_string()->get();
+      } else if (l && l->is_table()) {
+        // { fr = "…", en = "…" } as lab.toml's other texts: every language of the lab, none other.
+        std::map<Lang, std::string> texts;
+        for (auto&& [code, value] : *l->as_table()) {
+          std::optional<Lang> lang = parse_lang(code.str());
+          if (!lang || std::find(lab.languages.begin(), lab.languages.end(), *lang) == lab.languages.end() ||
+              !value.is_string() || value.as_string()->get().empty())
+            r.fail(value, fmt::format("'{}' in key '{}' label: use a non-empty text for each of the lab's languages "
+                                      "([lab] languages)", std::string(code.str()), k.key));
+          texts[*lang] = value.as_string()->get();
+        }
+        for (Lang lang : lab.languages)
+          if (!texts.count(lang))
+            r.fail(*l, fmt::format("key '{}' label has no {} text: write label = {{ fr = \"…\", en = \"…\" }}", k.key,
+                                   lang_code(lang)));
+        k.label = texts.count(lab.lang) ? texts[lab.lang] : texts[lab.languages.front()];
+      } else r.fail(e, fmt::format("[[viewer.keys]] '{}' needs a label (the H key list and the panel show it)", k.key));
       if (auto d = kt.get("defines")) k.defines = r.define_table(*d, fmt::format("key '{}' defines", k.key));
       if (auto u = kt.get("uniforms")) k.uniforms = r.uniform_table(*u, fmt::format("key '{}' uniforms", k.key), false);
       if (auto u = kt.get("add")) k.add = r.uniform_table(*u, fmt::format("key '{}' add", k.key), true);

@@ -52,7 +52,7 @@ std::map<std::string, fs::file_time_type> snapshot_times(const fs::path& dir) {
 
 Viewer::Viewer(const ViewerOptions& o) : o_(o) {
   root_ = fs::absolute(o.root).lexically_normal();
-  lab_ = load_lab(root_ / "labs" / o.lab);
+  lab_ = load_lab(root_ / "labs" / o.lab, o.lang);
   ViewerConfig config = load_viewer_config(lab_);
   if (o.size) config.size = *o.size;
   state_ = std::make_unique<ViewerState>(lab_, config);

@@ -37,11 +37,10 @@ const CheckResult* find_check(const GradeResult& grade, const std::string& lab_n
 }
 
 // What a class cell says instead of a bare number when the points say nothing about the work.
-std::string cell_verdict(const CheckResult& check) {
-  if (check.status == Status::timeout) return "timeout";
-  if (check.status == Status::crash) return "crash";
-  if (check.status == Status::skip) return "not attempted";
-  if (check.status == Status::fail && !check.diagnostics.empty()) return "compile error";
+std::string cell_verdict(const CheckResult& check, Lang lang) {
+  if (check.status == Status::timeout || check.status == Status::crash) return status_text(check.status, lang);
+  if (check.status == Status::skip) return tr(lang, Msg::report_not_attempted);
+  if (check.status == Status::fail && !check.diagnostics.empty()) return tr(lang, Msg::report_compile_error);
   return "";
 }
 
@@ -77,12 +76,12 @@ const char* class_table_script = R"JS(<script>
 
 }  // namespace
 
-std::vector<PlotRef> plan_class_plots(const std::vector<SubmissionResult>& submissions, PlotSet& plots) {
+std::vector<PlotRef> plan_class_plots(const std::vector<SubmissionResult>& submissions, PlotSet& plots, Lang lang) {
   const auto columns = class_columns(submissions);
   json totals = json::array();
   for (const auto& s : submissions)
     totals.push_back(100.0 * share(s.grade.score, s.grade.max_score));
-  json total_spec = {{"title", "Total score distribution"}, {"x_label", "score (% of max)"},
+  json total_spec = {{"title", tr(lang, Msg::report_total_distribution)}, {"x_label", "score (% of max)"},
                      {"y_label", "submissions"},           {"kind", "histogram"},
                      {"bins", 10},                          {"log_y", false},
                      {"width", 540},                        {"height", 340},
@@ -103,12 +102,12 @@ std::vector<PlotRef> plan_class_plots(const std::vector<SubmissionResult>& submi
     passed_share.push_back(graded ? 100.0 * passed / graded : 0.0);
   }
   json per_check_spec = {
-      {"title", "Score per check across the class"}, {"x_label", "check"}, {"y_label", "% of submissions / of points"},
+      {"title", tr(lang, Msg::report_score_per_check)}, {"x_label", "check"}, {"y_label", "% of submissions / of points"},
       {"kind", "bar"}, {"log_y", false}, {"width", 900}, {"height", 380}, {"x_tick_labels", labels},
       {"series", json::array({{{"name", "mean points (%)"}, {"x", x}, {"y", mean_share}},
                               {{"name", "passed (%)"}, {"x", x}, {"y", passed_share}}})}};
-  return {{plots.add(total_spec), "Total score distribution"},
-          {plots.add(per_check_spec), "Per-check score across the class"}};
+  return {{plots.add(total_spec), tr(lang, Msg::report_total_distribution)},
+          {plots.add(per_check_spec), tr(lang, Msg::report_score_per_check)}};
 }
 
 std::string class_page(const std::vector<SubmissionResult>& submissions, const std::vector<std::string>& page_names,
@@ -128,17 +127,20 @@ std::string class_page(const std::vector<SubmissionResult>& submissions, const s
   double mean = 0;
   for (const auto& s : submissions) mean += share(s.grade.score, s.grade.max_score);
   mean = submissions.empty() ? 0 : mean / submissions.size();
-  page.html = page_start("shadelab — class report");
-  page.html += fmt::format("<header class=\"top\"><div class=\"inner\"><div><h1>shadelab report — class</h1>"
+  const Lang lang = context.lang;
+  page.html = page_start(tr(lang, Msg::report_class_title), lang);
+  page.html += fmt::format("<header class=\"top\"><div class=\"inner\"><div><h1>{}</h1>"
                            "<div class=\"sub\">{} submissions</div></div><div class=\"score\" id=\"score\">"
                            "<div class=\"big\">{}<small> % mean</small></div><div class=\"meter\">"
                            "<i style=\"width:{:.1f}%\"></i></div></div></div></header><main>",
-                           submissions.size(), format_number(100 * mean, 1), 100 * mean);
+                           escape_markup(tr(lang, Msg::report_class_heading)), submissions.size(),
+                           format_number(100 * mean, 1), 100 * mean);
   write_notes(page, with_warnings(context));
   // Name and total stay in view (position: sticky) however many checks scroll between them.
   const std::size_t total_col = columns.size() + 1;
-  page.html += "<section id=\"class-table\"><h3>Scores <span class=\"hint\">(click a heading to sort)"
-               "</span></h3><div class=\"scroll\"><table class=\"summary grid\" id=\"scores\"><thead><tr>"
+  page.html += fmt::format("<section id=\"class-table\"><h3>{} <span class=\"hint\">{}</span></h3>",
+                           escape_markup(tr(lang, Msg::report_scores)), escape_markup(tr(lang, Msg::report_sort_hint)));
+  page.html += "<div class=\"scroll\"><table class=\"summary grid\" id=\"scores\"><thead><tr>"
                "<th rowspan=\"2\" class=\"name\" data-col=\"0\" data-key=\"name\">submission</th>";
   for (const auto& lab : lab_order) {
     int span = int(std::count_if(columns.begin(), columns.end(), [&](const auto& c) { return c.first == lab; }));
@@ -167,17 +169,18 @@ std::string class_page(const std::vector<SubmissionResult>& submissions, const s
       previous_lab = lab;
       const CheckResult* check = find_check(s.grade, lab, check_name);
       if (!check) {
-        page.html += fmt::format("<td class=\"cell skip{}\" data-v=\"-1\" title=\"not graded\">—</td>", first);
+        page.html += fmt::format("<td class=\"cell skip{}\" data-v=\"-1\" title=\"{}\">—</td>", first,
+                                 escape_markup(tr(lang, Msg::report_not_graded)));
         continue;
       }
       const std::string status = to_string(check->status);
-      const std::string verdict = cell_verdict(*check);
+      const std::string verdict = cell_verdict(*check, lang);
       const double points = check->points;
       const std::string shown = verdict.empty()
           ? format_number(points)
           : fmt::format("<span class=\"badge {}\">{}</span>", status, escape_markup(verdict));
       page.html += fmt::format("<td class=\"cell {}{}\" data-v=\"{}\" title=\"{}\">{}</td>", status, first,
-                               format_number(points, 4), escape_markup(status + ": " + check->message), shown);
+                               format_number(points, 4), escape_markup(status_text(check->status, lang) + ": " + check->message), shown);
     }
     page.html += fmt::format("<td class=\"num total\" data-v=\"{}\"><b>{}</b> / {}</td></tr>",
                              format_number(s.grade.score, 4), format_number(s.grade.score),
@@ -185,7 +188,7 @@ std::string class_page(const std::vector<SubmissionResult>& submissions, const s
   }
   page.html += "</tbody></table></div></section>";
   if (!plots.empty()) {
-    page.html += "<section id=\"class-plots\"><h3>Distribution</h3>";
+    page.html += fmt::format("<section id=\"class-plots\"><h3>{}</h3>", escape_markup(tr(lang, Msg::report_distribution)));
     write_plots(page, plots, "plots-class");
     page.html += "</section>";
   }

@@ -29,6 +29,7 @@ json cache_key(const GradeOptions& grade) {
           {"backend", grade.backend},
           {"budget_s", grade.budget_s},
           {"hints", grade.hints},
+          {"lang", grade.lang ? std::string(lang_code(*grade.lang)) : std::string()},
           {"content", content_fingerprint({grade.submission, grade.root / "labs", grade.root / "reference"})}};
 }
 

@@ -75,6 +75,7 @@ ReportSummary write_report(const std::vector<SubmissionResult>& submissions, con
   Context context;
   context.generated_at = now_text();
   context.warnings = options.warnings;
+  context.lang = options.lang;
   PlotSet plots(out_dir / "data" / "plots");
   std::vector<SubmissionPlots> submission_plots;
   std::vector<PlotRef> class_plots;
@@ -82,8 +83,8 @@ ReportSummary write_report(const std::vector<SubmissionResult>& submissions, con
   for (const auto& [path, doc] : options.benches) benches.push_back(doc);
   std::vector<std::vector<PlotRef>> bench_plots(benches.size());
   if (options.plots) {
-    for (const auto& s : submissions) submission_plots.push_back(plan_submission_plots(s, plots));
-    if (submissions.size() > 1) class_plots = plan_class_plots(submissions, plots);
+    for (const auto& s : submissions) submission_plots.push_back(plan_submission_plots(s, plots, context.lang));
+    if (submissions.size() > 1) class_plots = plan_class_plots(submissions, plots, context.lang);
     bench_plots = plan_bench_plots(benches, plots);
     fs::path executable = options.plot_executable.empty() ? find_plot_executable() : options.plot_executable;
     plots.draw(executable, options.plot_timeout_s, log, context.notes);

@@ -140,7 +140,7 @@ std::string mutation_sections_html(const std::vector<json>& runs) {
 }
 
 std::string mutation_page(const std::vector<json>& runs, const Context& context) {
-  std::string html = page_start("shadelab — mutation testing of the checks");
+  std::string html = page_start("shadelab — mutation testing of the checks", Lang::en);  // the instructor's page
   html += "<header class=\"top\"><div class=\"inner\"><div><h1>shadelab — mutation testing of the checks</h1>"
           "<div class=\"sub\">the instructor's page: the mutants are lines of the reference · "
           "<a href=\"index.html\">report</a></div></div></div></header><main>";

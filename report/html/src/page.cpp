@@ -209,8 +209,8 @@ const char* page_script = R"JS(<script>
 
 std::string status_class(Status status) { return to_string(status); }
 
-std::string badge(Status status) {
-  return fmt::format("<span class=\"badge {}\">{}</span>", status_class(status), to_string(status));
+std::string badge(Status status, Lang lang) {
+  return fmt::format("<span class=\"badge {}\">{}</span>", status_class(status), escape_markup(status_text(status, lang)));
 }
 
 void Page::image(const fs::path& path, const std::string& alt, int display_width, const std::string& role) {
@@ -270,16 +270,16 @@ std::vector<std::string> with_warnings(const Context& context) {
   return notes;
 }
 
-std::string page_start(const std::string& title) {
-  return fmt::format("<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\">"
+std::string page_start(const std::string& title, Lang lang) {
+  return fmt::format("<!DOCTYPE html><html lang=\"{}\"><head><meta charset=\"utf-8\">"
                      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
                      "<title>{}</title><style>{}</style>{}</head><body>",
-                     escape_markup(title), page_css, decode_probe_script);
+                     lang_code(lang), escape_markup(title), page_css, decode_probe_script);
 }
 
 std::string page_end(const Context& context) {
-  return fmt::format("<footer>shadelab report · generated {}</footer></main>{}</body></html>\n",
-                     escape_markup(context.generated_at), page_script);
+  return fmt::format("<footer>{}</footer></main>{}</body></html>\n",
+                     escape_markup(tr(context.lang, Msg::report_generated, context.generated_at)), page_script);
 }
 
 

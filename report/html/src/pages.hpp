@@ -40,12 +40,13 @@ struct Context {
   std::vector<std::string> warnings;  // the class page's (or the only page's) extra notes
   std::string generated_at;
   std::string index_sections;  // the index page's last sections (the mutation summary); empty elsewhere
+  Lang lang = Lang::en;        // of every student-facing page (ReportOptions::lang); one language per page
 };
 
 // A status as the page's CSS class, and as a coloured badge.
 std::string status_class(Status status);
-std::string badge(Status status);
-std::string page_start(const std::string& title);
+std::string badge(Status status, Lang lang);
+std::string page_start(const std::string& title, Lang lang);
 std::string page_end(const Context& context);
 void write_notes(Page& page, const std::vector<std::string>& notes);
 void write_plots(Page& page, const std::vector<PlotRef>& plots, const std::string& id);
@@ -56,11 +57,11 @@ inline double share(double points, double max_points) { return max_points > 0 ? 
 struct SubmissionPlots {
   std::map<std::string, std::vector<PlotRef>> per_lab;  // lab name -> plots
 };
-SubmissionPlots plan_submission_plots(const SubmissionResult& submission, PlotSet& plots);
+SubmissionPlots plan_submission_plots(const SubmissionResult& submission, PlotSet& plots, Lang lang);
 std::string submission_page(const SubmissionResult& submission, const SubmissionPlots& plots, const Context& context,
                             const std::string& back_link);
 
-std::vector<PlotRef> plan_class_plots(const std::vector<SubmissionResult>& submissions, PlotSet& plots);
+std::vector<PlotRef> plan_class_plots(const std::vector<SubmissionResult>& submissions, PlotSet& plots, Lang lang);
 std::string class_page(const std::vector<SubmissionResult>& submissions, const std::vector<std::string>& page_names,
                        const std::vector<PlotRef>& plots, const Context& context);
 

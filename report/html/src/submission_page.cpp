@@ -78,11 +78,12 @@ void write_metrics(Page& page, const std::map<std::string, double>& metrics) {
   page.html += "</table>";
 }
 
-void write_view(Page& page, const SubmissionResult& submission, const ViewResult& view) {
+void write_view(Page& page, const SubmissionResult& submission, const ViewResult& view, Lang lang) {
   page.html += "<div class=\"view\"><div class=\"triptych dark\">";
   const ViewImages images = view.images.value_or(ViewImages{});
-  const std::pair<const std::string*, const char*> panels[] = {
-      {&images.submission, "submission"}, {&images.reference, "reference"}, {&images.heatmap, "FLIP error"}};
+  const std::pair<const std::string*, std::string> panels[] = {{&images.submission, tr(lang, Msg::report_submission)},
+                                                              {&images.reference, tr(lang, Msg::report_reference)},
+                                                              {&images.heatmap, tr(lang, Msg::report_flip_error)}};
   const char* roles[] = {"submission", "reference", "heatmap"};
   for (int i = 0; i < 3; ++i) {
     const auto& [path, label] = panels[i];
@@ -91,23 +92,25 @@ void write_view(Page& page, const SubmissionResult& submission, const ViewResult
     page.html += fmt::format("<figcaption>{}</figcaption></figure>", label);
   }
   page.html += "</div><div>";
-  page.html += fmt::format("<h4>{} {}</h4>", badge(view.status), escape_markup(view.name));
+  page.html += fmt::format("<h4>{} {}</h4>", badge(view.status, lang), escape_markup(view.name));
   if (view.images)
-    page.html += "<button type=\"button\" class=\"compare-button\">compare submission / reference</button>";
+    page.html += fmt::format("<button type=\"button\" class=\"compare-button\">{}</button>",
+                             escape_markup(tr(lang, Msg::report_compare)));
   if (!view.message.empty()) page.html += fmt::format("<div class=\"vmsg\">{}</div>", escape_markup(view.message));
   write_metrics(page, view.metrics);
   page.html += "</div></div>";
 }
 
 // One row per view: its status and the metrics a student compares first (the registry's columns).
-void write_view_table(Page& page, const std::vector<ViewResult>& views) {
+void write_view_table(Page& page, const std::vector<ViewResult>& views, Lang lang) {
   if (views.size() < 2) return;
-  page.html += "<table class=\"metrics views\"><tr><th>view</th><th>status</th>";
+  page.html += fmt::format("<table class=\"metrics views\"><tr><th>{}</th><th>{}</th>",
+                           escape_markup(tr(lang, Msg::report_view)), escape_markup(tr(lang, Msg::table_status)));
   for (const MetricSpec& m : metric_registry())
     if (!m.column.empty()) page.html += fmt::format("<th>{}</th>", escape_markup(m.column));
   page.html += "</tr>";
   for (const auto& view : views) {
-    page.html += fmt::format("<tr><td>{}</td><td>{}</td>", escape_markup(view.name), badge(view.status));
+    page.html += fmt::format("<tr><td>{}</td><td>{}</td>", escape_markup(view.name), badge(view.status, lang));
     for (const MetricSpec& m : metric_registry()) {
       if (m.column.empty()) continue;
       auto it = view.metrics.find(std::string(m.name));
@@ -127,11 +130,12 @@ std::string check_id(const LabResult& lab, const CheckResult& check) {
 // template's page (every check failing) weigh over 2 MB.
 constexpr std::size_t kIllustratedViews = 2;
 
-void write_check(Page& page, const SubmissionResult& submission, const LabResult& lab, const CheckResult& check) {
+void write_check(Page& page, const SubmissionResult& submission, const LabResult& lab, const CheckResult& check,
+                 Lang lang) {
   page.html += fmt::format("<article class=\"card check {}\" id=\"{}\"><div class=\"check-head\">{}"
                            "<span class=\"name\">{}</span><span class=\"exercise\">{}</span>{}"
                            "<span class=\"pts\">{} / {}</span></div>",
-                           status_class(check.status), check_id(lab, check), badge(check.status),
+                           status_class(check.status), check_id(lab, check), badge(check.status, lang),
                            escape_markup(check.name), escape_markup(check.exercise),
                            check.bonus ? "<span class=\"tag\">bonus</span>" : "", format_number(check.points),
                            format_number(check.max_points));
@@ -149,8 +153,8 @@ void write_check(Page& page, const SubmissionResult& submission, const LabResult
     for (const auto& view : views)
       if (view.status != Status::pass && illustrated.size() < kIllustratedViews) illustrated.push_back(&view);
     if (illustrated.empty()) illustrated.push_back(&views[0]);
-    for (const ViewResult* view : illustrated) write_view(page, submission, *view);
-    write_view_table(page, views);
+    for (const ViewResult* view : illustrated) write_view(page, submission, *view, lang);
+    write_view_table(page, views, lang);
     page.html += "</details>";
   }
   page.html += "</article>";
@@ -175,7 +179,7 @@ json sweep_spec(const SweepResult& sweep) {
   return spec;
 }
 
-json points_spec(const LabResult& lab) {
+json points_spec(const LabResult& lab, Lang lang) {
   json earned = json::array(), max_points = json::array(), x = json::array(), labels = json::array();
   int i = 0;
   for (const auto& check : lab.checks) {
@@ -184,7 +188,7 @@ json points_spec(const LabResult& lab) {
     max_points.push_back(check.max_points);
     labels.push_back(check.name);
   }
-  return {{"title", "Points per check — " + (lab.title.empty() ? lab.lab : lab.title)},
+  return {{"title", tr(lang, Msg::report_points_per_check, lab.title.empty() ? lab.lab : lab.title)},
           {"x_label", "check"},
           {"y_label", "points"},
           {"kind", "bar"},
@@ -207,10 +211,10 @@ std::string shown_path(const std::string& recorded) {
   return (fs::path("…") / path.parent_path().filename() / path.filename()).string();
 }
 
-void write_showcases(Page& page, const SubmissionResult& submission, const LabResult& lab) {
+void write_showcases(Page& page, const SubmissionResult& submission, const LabResult& lab, Lang lang) {
   if (lab.showcases.empty()) return;
-  page.html += fmt::format("<section class=\"showcases\" id=\"showcases-{}\"><h3>What each technique does</h3>",
-                           slug(lab.lab));
+  page.html += fmt::format("<section class=\"showcases\" id=\"showcases-{}\"><h3>{}</h3>", slug(lab.lab),
+                           escape_markup(tr(lang, Msg::report_showcase)));
   for (const auto& showcase : lab.showcases) {
     page.html += fmt::format("<div class=\"card\" id=\"showcase-{}-{}\"><div class=\"check-head\">"
                              "<span class=\"name\">{}</span></div><div class=\"progression dark\">",
@@ -234,13 +238,14 @@ void write_showcases(Page& page, const SubmissionResult& submission, const LabRe
 
 }  // namespace
 
-SubmissionPlots plan_submission_plots(const SubmissionResult& submission, PlotSet& plots) {
+SubmissionPlots plan_submission_plots(const SubmissionResult& submission, PlotSet& plots, Lang lang) {
   SubmissionPlots planned;
   for (const auto& lab : submission.grade.labs) {
     auto& refs = planned.per_lab[lab.lab];
     for (const auto& sweep : lab.sweeps)
       refs.push_back({plots.add(sweep_spec(sweep)), sweep.title.empty() ? sweep.name : sweep.title});
-    if (!lab.checks.empty()) refs.push_back({plots.add(points_spec(lab)), "Points per check"});
+    if (!lab.checks.empty())
+      refs.push_back({plots.add(points_spec(lab, lang)), tr(lang, Msg::report_points_caption)});
   }
   return planned;
 }
@@ -249,9 +254,10 @@ std::string submission_page(const SubmissionResult& submission, const Submission
                             const std::string& back_link) {
   const GradeResult& grade = submission.grade;
   Page page;
-  page.html = page_start("shadelab — " + submission.name);
+  const Lang lang = context.lang;
+  page.html = page_start(tr(lang, Msg::report_submission_title, submission.name), lang);
   page.html += "<header class=\"top\"><div class=\"inner\"><div>";
-  page.html += fmt::format("<h1>shadelab report — {}</h1>", escape_markup(submission.name));
+  page.html += fmt::format("<h1>{}</h1>", escape_markup(tr(lang, Msg::report_submission_heading, submission.name)));
   page.html += fmt::format("<div class=\"sub\">submission {} · seed {}{}</div>",
                            escape_markup(shown_path(grade.submission.empty() ? submission.name : grade.submission)),
                            grade.seed, back_link);
@@ -265,7 +271,7 @@ std::string submission_page(const SubmissionResult& submission, const Submission
   std::map<Status, int> counts;
   for (const auto& lab : grade.labs)
     for (const auto& check : lab.checks) ++counts[check.status];
-  for (auto& [status, n] : counts) page.html += fmt::format("{} <span class=\"sub\">×{}</span> ", badge(status), n);
+  for (auto& [status, n] : counts) page.html += fmt::format("{} <span class=\"sub\">×{}</span> ", badge(status, lang), n);
   page.html += "</div></div>";
   page.html += fmt::format("<div class=\"score\" id=\"score\"><div class=\"big\">{} <small>/ {}</small></div>"
                            "<div class=\"meter\"><i style=\"width:{:.1f}%\"></i></div></div></div></header><main>",
@@ -274,8 +280,11 @@ std::string submission_page(const SubmissionResult& submission, const Submission
   write_notes(page, back_link.empty() ? with_warnings(context) : context.notes);
 
   // At a glance: every check of every lab in one table, linking to its card.
-  page.html += "<section id=\"summary\"><table class=\"summary\"><tr><th>lab</th><th>check</th>"
-               "<th>status</th><th>message</th><th class=\"num\">points</th></tr>";
+  page.html += fmt::format("<section id=\"summary\"><table class=\"summary\"><tr><th>{}</th><th>{}</th>"
+                           "<th>{}</th><th>{}</th><th class=\"num\">{}</th></tr>",
+                           escape_markup(tr(lang, Msg::report_lab)), escape_markup(tr(lang, Msg::table_check)),
+                           escape_markup(tr(lang, Msg::table_status)), escape_markup(tr(lang, Msg::table_message)),
+                           escape_markup(tr(lang, Msg::table_points)));
   for (const auto& lab : grade.labs)
     for (const auto& check : lab.checks) {
       std::string message = check.message;
@@ -283,7 +292,7 @@ std::string submission_page(const SubmissionResult& submission, const Submission
       page.html += fmt::format("<tr><td>{}</td><td><a href=\"#{}\">{}</a></td><td>{}</td><td>{}</td>"
                                "<td class=\"num\">{} / {}</td></tr>",
                                escape_markup(lab.lab), check_id(lab, check), escape_markup(check.name),
-                               badge(check.status), escape_markup(message), format_number(check.points),
+                               badge(check.status, lang), escape_markup(message), format_number(check.points),
                                format_number(check.max_points));
     }
   page.html += "</table></section>";
@@ -293,14 +302,15 @@ std::string submission_page(const SubmissionResult& submission, const Submission
                              "<span class=\"pts\">{} / {}</span></h2>",
                              lab_id(lab), escape_markup(lab.title.empty() ? lab.lab : lab.title),
                              escape_markup(lab.lab), format_number(lab.score), format_number(lab.max_score));
-    write_showcases(page, submission, lab);
+    write_showcases(page, submission, lab, lang);
     auto lab_plots = plots.per_lab.find(lab.lab);
     if (lab_plots != plots.per_lab.end() && !lab_plots->second.empty()) {
-      page.html += "<h3>Plots</h3>";
+      page.html += fmt::format("<h3>{}</h3>", escape_markup(tr(lang, Msg::report_plots)));
       write_plots(page, lab_plots->second, "plots-" + slug(lab.lab));
     }
-    page.html += fmt::format("<section class=\"checks\" id=\"checks-{}\"><h3>Checks</h3>", slug(lab.lab));
-    for (const auto& check : lab.checks) write_check(page, submission, lab, check);
+    page.html += fmt::format("<section class=\"checks\" id=\"checks-{}\"><h3>{}</h3>", slug(lab.lab),
+                             escape_markup(tr(lang, Msg::report_checks)));
+    for (const auto& check : lab.checks) write_check(page, submission, lab, check, lang);
     page.html += "</section></section>";
   }
   page.html += context.index_sections;

@@ -29,6 +29,7 @@ struct ReportOptions {
   std::filesystem::path out_dir = "report/out";  // gets index.html (+ submissions/, data/plots/)
   std::filesystem::path plot_executable;         // empty: find shadelab-plot (see find_plot_executable)
   bool plots = true;                             // false: no VTK plots at all
+  Lang lang = Lang::en;                          // of the pages' headings and status names (--lang)
   double plot_timeout_s = 120.0;                 // wall-clock limit for the plot process
   std::ostream* log = nullptr;                   // one-line notes (Xvfb started, ...); null: std::cerr
   std::vector<std::string> warnings;             // about the inputs (class folder quirks, ungraded
