@@ -46,7 +46,9 @@ cf, ce = fr["labs"][0]["checks"][0], en["labs"][0]["checks"][0]
 assert fr["schema"] == en["schema"] == "shadelab.grade/2"
 assert cf["status"] == ce["status"] == "fail", (cf["status"], ce["status"])
 assert cf["points"] == ce["points"] and cf["diagnosis"]["mistake"] == ce["diagnosis"]["mistake"] == "phong_diffuse_untinted"
-assert sorted(cf) == sorted(ce), (sorted(cf), sorted(ce))
+# (uniforms_read comes with a fresh render only: the second grade reuses the first's renders.)
+keys = lambda c: sorted(set(c) - {"uniforms_read"})
+assert keys(cf) == keys(ce), (keys(cf), keys(ce))
 assert "vues échouent" in cf["message"] and "views fail" in ce["message"], (cf["message"], ce["message"])
 assert cf["diagnosis"]["text"].startswith("le terme diffus"), cf["diagnosis"]
 assert ce["diagnosis"]["text"].startswith("the diffuse term"), ce["diagnosis"]

@@ -166,7 +166,7 @@ int main() {
   // (or the lang given to load_lab, as --lang does); a bad table is an error at its line.
   {
     std::string text = kGood;
-    text.replace(text.find("title = \"Demo\""), 13,
+    text.replace(text.find("title = \"Demo\""), 14,
                  "lang = \"fr\"\nlanguages = [\"en\", \"fr\"]\ntitle = { en = \"Demo\", fr = \"Démo\" }");
     text.replace(text.find("points = 3.0"), 12, "points = 3.0\nhint = { en = \"Normalise.\", fr = \"Normalisez.\" }");
     const fs::path dir = make_lab(base, "bilingual", text);

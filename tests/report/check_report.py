@@ -187,7 +187,7 @@ def need_browser_and_x():
 
 
 def report(args, out, *inputs, env=None, check=True):
-    cmd = [args.shadelab, "report", "-o", out]
+    cmd = [args.shadelab, "report", "--lang", "en", "-o", out]
     for grade_json in inputs:
         cmd += ["--grade-json", grade_json]
     started = time.monotonic()
@@ -343,7 +343,7 @@ def test_real(args):
     need_browser_and_x()
     work = fresh(args.work)
     out = os.path.join(work, "out")
-    cmd = [args.shadelab, "report", "--root", args.source, "-o", out,
+    cmd = [args.shadelab, "report", "--lang", "en", "--root", args.source, "-o", out,
            "--submission", os.path.join(args.source, "student")]
     if args.mutant_of:
         lab, mutant = make_mutant_submission(args.source, args.mutant_of, work)
@@ -493,7 +493,7 @@ def tiny_root_copy(source, work):
 
 
 def class_report(args, root, klass, out, *extra):
-    cmd = [args.shadelab, "report", "--root", root, "--cache", os.path.join(args.work, "cache"), "--class", klass,
+    cmd = [args.shadelab, "report", "--lang", "en", "--root", root, "--cache", os.path.join(args.work, "cache"), "--class", klass,
            "-o", out, "--no-plots", "--jobs", "2", *extra]
     return run(cmd, env=env_without_display(), check=False, timeout=600)
 
@@ -579,7 +579,7 @@ def test_reuse(args):
          os.path.join(root, "reference"), "--json", os.path.join(results, "grade.json"), "--images", results,
          "--showcases", "--sweeps"])
     out = os.path.join(work, "out")
-    proc = run([args.shadelab, "report", "--grade-json", os.path.join(results, "grade.json"), "-o", out, "--no-plots"],
+    proc = run([args.shadelab, "report", "--lang", "en", "--grade-json", os.path.join(results, "grade.json"), "-o", out, "--no-plots"],
                env=env_without_display())
     expect("reused the grade in" in proc.stdout and "not graded again" in proc.stdout,
            "report must say it reused the saved grade")
@@ -593,7 +593,7 @@ def test_reuse(args):
     # Once an input changed, the saved grade is stale: refused (exit 2, naming the file), never shown.
     with open(os.path.join(root, "reference", "tiny", "colour.glsl"), "a") as f:
         f.write("// edited after grading\n")
-    proc = run([args.shadelab, "report", "--grade-json", os.path.join(results, "grade.json"), "-o",
+    proc = run([args.shadelab, "report", "--lang", "en", "--grade-json", os.path.join(results, "grade.json"), "-o",
                 os.path.join(work, "stale"), "--no-plots"], env=env_without_display(), check=False)
     expect(proc.returncode == 2 and "made from other inputs" in proc.stdout + proc.stderr,
            f"a stale saved grade must be refused (exit {proc.returncode})")

@@ -28,7 +28,7 @@ std::string lang_codes();
 enum class Msg {
   views_fail, passes_close, nonfinite_values, looks_like, in_exercise, hint,
   not_attempted_file, not_attempted_all, not_rendered_hung, not_rendered_view_timeout, not_rendered_calls_hung, out_of_memory,
-  accepted_as, budget_spent,
+  accepted_as, budget_spent, stress_nonfinite, stress_unbounded, stress_error, stress_breaks_down,
   status_pass, status_warn, status_fail, status_timeout, status_crash, status_skip,
   table_check, table_status, table_points, table_message, table_score, table_bonus,
   compile_error_below, compile_error_same, compile_error_same_line,

@@ -264,12 +264,11 @@ ViewResult CheckRun::judge_stress(const ViewInstance& view, const RenderResult& 
   v.status = p.breakdown.empty() ? Status::pass : Status::fail;
   const long results = long(sub.image.pixels.size() / 4) * 2;
   if (p.nan_count + p.inf_count > 0)
-    v.message = fmt::format("{} NaN and {} Inf among its {} results", p.nan_count, p.inf_count, results);
+    v.message = tr(c_.lab.lang, Msg::stress_nonfinite, p.nan_count, p.inf_count, results);
   else if (s.finite_max && p.max_abs > *s.finite_max)
-    v.message = fmt::format("the result reaches |{:.4g}|, over the bound {:g}", p.max_abs, *s.finite_max);
+    v.message = tr(c_.lab.lang, Msg::stress_unbounded, p.max_abs, *s.finite_max);
   else if (p.max_error > s.bound)
-    v.message = fmt::format("the result is {:.3g} from the exact value (the formula in double precision), over {:g}",
-                            p.max_error, s.bound);
+    v.message = tr(c_.lab.lang, Msg::stress_error, p.max_error, s.bound);
   return v;
 }
 
@@ -283,8 +282,7 @@ std::string CheckRun::stress_message(const CheckResult& result) const {
       if (!first) first = &v;
     }
   if (!first) return result.message;
-  return fmt::format("breaks down at {}: {} ({}/{} input values break down)", first->name, first->message, failed,
-                     result.views.size());
+  return tr(c_.lab.lang, Msg::stress_breaks_down, first->name, first->message, failed, result.views.size());
 }
 
 void CheckRun::save(const fs::path& rel, const Image& img) {

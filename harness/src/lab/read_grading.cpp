@@ -106,7 +106,7 @@ void read_checks(TableReader& top, Lab& lab) {
       c.points = r.num("points", 1.0);
       if (c.points < 0) r.fail("points", "must be >= 0 (a check cannot take points away)");
       c.bonus = r.boolean("bonus", false);
-      c.hint = r.str("hint");
+      c.hint = lab_text(r, lab, "hint");
       for (auto& other : lab.checks)
         if (other.name == c.name) r.fail("name", fmt::format("check '{}' is defined twice", c.name));
       lab.checks.push_back(c);
