@@ -235,7 +235,7 @@ PY
     mkdir -p "$work/sub" && cp -r "$project/reference/parallax" "$work/sub/parallax"
     cp "$project/labs/parallax/mistakes/limited_still_divides/parallax_limited.glsl" "$work/sub/parallax/"
     run "$shadelab" grade --root "$project" --lab parallax --submission "$work/sub" --cache "$work/cache" \
-      --check parallax_limited_stress --json "$work/bad.json"
+      --check parallax_limited_stress --json "$work/bad.json" --lang en   # the English wording is asserted
     expect_rc 0
     expect_text "breaks down at view angle (deg) = 60"
     python3 - "$work/ref.json" "$work/bad.json" <<'PY' || fail "graded stress"

@@ -45,7 +45,7 @@ case $case in
     # `timeout` without rendering; a whole-program check that does not call it is graded.
     mkdir -p "$sub/parallax" && cp "$project"/student/parallax/*.glsl "$sub/parallax/"
     cp "$project/tests/fixtures/parallax_endless_loop.glsl" "$sub/parallax/parallax.glsl"
-    "$shadelab" grade --root "$project" --submission "$sub" --lab parallax --cache "$work/cache" --timeout 2 \
+    "$shadelab" grade --root "$project" --submission "$sub" --lab parallax --cache "$work/cache" --timeout 2 --lang en \
       --json "$work/g.json" > "$work/out.txt" 2>&1 || { cat "$work/out.txt"; fail "grade failed"; }
     python3 - "$work/g.json" <<'PY' || { cat "$work/out.txt"; fail "a hung file must cost one timeout, and only where it is called"; }
 import json, sys
