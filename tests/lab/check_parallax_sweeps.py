@@ -9,7 +9,7 @@ shadelab, root, work = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
 work.mkdir(parents=True, exist_ok=True)
 out = work / "sweeps.json"
 subprocess.run([shadelab, "grade", "--root", str(root), "--lab", "parallax", "--submission", str(root / "reference"),
-                "--cache", str(work / "cache"), "--sweeps", "--json", str(out)], check=True, capture_output=True)
+                "--cache", str(work / "cache"), "--sweeps", "--json", str(out), "--lang", "en"], check=True, capture_output=True)  # series by their English labels
 sweeps = {s["name"]: s for s in json.loads(out.read_text())["labs"][0]["sweeps"]}
 series = {s["name"]: s for s in sweeps["offset_vs_view_angle"]["series"]}
 classic, limited = series["parallax (÷ z)"], series["offset limiting"]
