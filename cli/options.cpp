@@ -5,6 +5,7 @@
 #include <fmt/ranges.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -171,6 +172,16 @@ void add_lang_option(CLI::App* verb, std::string& lang) {
                    "language of the student-facing text (titles, hints, check messages): en or fr; default: each "
                    "lab's [lab] lang")
       ->check(CLI::IsMember({"en", "fr"}));
+}
+
+void require_declared(const std::string& option, const std::string& table, const std::vector<std::string>& asked,
+                      const std::vector<std::string>& declared, const std::string& lab_name,
+                      const std::filesystem::path& lab_toml) {
+  for (const std::string& name : asked)
+    if (std::find(declared.begin(), declared.end(), name) == declared.end())
+      throw InputError(fmt::format("{} {}: lab {} has no such [[{}]] (it has: {})", option, name, lab_name, table,
+                                   fmt::join(declared, ", ")),
+                       lab_toml);
 }
 
 void add_backend_option(CLI::App* verb, std::string& backend) {

@@ -1,6 +1,7 @@
 // Texture generators: value ranges, the blend map's partition of unity, brick determinism, the
 // normal map's geometry (unit length, flat = (0,0,1), slope sign and size), and input errors.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "assets_test_support.hpp"
@@ -40,7 +41,9 @@ void check_all_generators_in_range() {
       lo = std::min(lo, x);
       hi = std::max(hi, x);
     }
-    CHECK_MSG(finite && lo >= 0.0f && hi <= 1.0f, name + " in [0,1]: " + std::to_string(lo) + ".." + std::to_string(hi));
+    // A height about the water's rest level is signed: [-1, 1], stored as float (r16f).
+    const float lowest = name == "water_height" ? -1.0f : 0.0f;
+    CHECK_MSG(finite && lo >= lowest && hi <= 1.0f, name + " in range: " + std::to_string(lo) + ".." + std::to_string(hi));
     if (name != "constant") CHECK_MSG(hi - lo > 0.05f, name + " is not flat");
     Image image = t.layer(0);
     CHECK_MSG(image.width == 64 && image.channels == info.channels && image.pixels[5] == t.texels[5], name);
@@ -66,17 +69,41 @@ void check_blend_map() {
               rust_low / (256.0 * 64), rust_high / (256.0 * 64));
   CHECK_MSG(worst < 1e-5, std::to_string(worst));
   CHECK_MSG(rust_low > 2.0 * rust_high && rust_low > 0.0, "rust denser at small v");
-  // The label band: in its middle the label (where no rust) dominates, far from it there is none.
-  int middle = int(0.42 * 256), below = int(0.2 * 256);
-  double label_middle = 0, label_below = 0, metal_below = 0;
+  // The label patch (u 0.045..0.255, v 0.33..0.57): in its middle the label (where no rust)
+  // dominates, beside it and below it there is none.
+  int middle = int(0.45 * 256), below = int(0.3 * 256);
+  double label_middle = 0, label_beside = 0, label_below = 0, metal_below = 0;
   for (int i = 0; i < 256; ++i) {
-    label_middle += texel(blend, i, middle, 0);
+    float u = (i + 0.5f) / 256.0f;
+    if (u > 0.06f && u < 0.24f) label_middle += texel(blend, i, middle, 0) / (0.18 * 256);
+    if (u > 0.3f) label_beside += texel(blend, i, middle, 0);
     label_below += texel(blend, i, below, 0);
     metal_below += texel(blend, i, below, 1);
   }
-  CHECK_MSG(label_middle / 256 > 0.6, std::to_string(label_middle / 256));
+  CHECK_MSG(label_middle > 0.6, std::to_string(label_middle));
+  CHECK(label_beside == 0.0);
   CHECK(label_below == 0.0);
   CHECK(metal_below / 256 > 0.3);
+  // Streaks run down from the wall's top (v = 0.63): rust just under it, hardly any on the
+  // shoulder above; and the rounded edges (edges_u) rust more than the faces between them.
+  double under = 0, over = 0, at_edges = 0, on_faces = 0;
+  int edge_count = 0, face_count = 0;
+  for (int j = 0; j < 256; ++j)
+    for (int i = 0; i < 256; ++i) {
+      float u = (i + 0.5f) / 256.0f, v = (j + 0.5f) / 256.0f, b = texel(blend, i, j, 2);
+      if (v > 0.55f && v < 0.63f) under += b;
+      if (v > 0.68f && v < 0.76f) over += b;  // above the shoulder's edge (0.63..0.67), which wears in patches
+      if (v > 0.3f && v < 0.6f) {
+        bool edge = false;
+        for (float e : {0.309f, 0.492f, 0.809f, 0.992f}) edge = edge || std::fabs(u - e) < 0.008f;
+        (edge ? at_edges : on_faces) += b;
+        ++(edge ? edge_count : face_count);
+      }
+    }
+  std::printf("blend_map: rust under the wall's top %.3f, over it %.3f; at the edges %.3f, on the faces %.3f\n",
+              under / (256 * 0.08 * 256), over / (256 * 0.08 * 256), at_edges / edge_count, on_faces / face_count);
+  CHECK(under > 4.0 * over && under > 0.0);
+  CHECK(at_edges / edge_count > 2.0 * on_faces / face_count);
 }
 
 void check_bricks_determinism() {
@@ -177,6 +204,29 @@ void check_input_errors() {
   CHECK(make("bricks", json{{"rows", 8.0}}, 16).texels == make("bricks", json::object(), 16).texels);
 }
 
+// The water's height map: zero mean (the water level stays where water_level puts it), largest
+// |h| exactly 1 (the amplitude uniform is the waves' height), not flat, deterministic, and
+// another seed another sea.
+void check_water_height() {
+  TextureData h = make("water_height", json::object(), 128);
+  double sum = 0, peak = 0, spread = 0;
+  for (float x : h.texels) sum += x, peak = std::max(peak, double(std::fabs(x)));
+  const double mean = sum / double(h.texels.size());
+  for (float x : h.texels) spread += (x - mean) * (x - mean);
+  const double rms = std::sqrt(spread / double(h.texels.size()));
+  std::printf("water_height 128: mean %.2e, max |h| %.6f, rms %.3f\n", mean, peak, rms);
+  CHECK_MSG(std::fabs(mean) < 1e-4, std::to_string(mean));
+  CHECK_NEAR(peak, 1.0, 1e-5);
+  CHECK_MSG(rms > 0.15 && rms < 0.6, std::to_string(rms));
+  CHECK(make("water_height", json::object(), 128).texels == h.texels);
+  CHECK(make("water_height", json{{"seed", 6}}, 128).texels != h.texels);
+  // Choppiness sharpens the crests: the highest crest rises further above the mean than the
+  // deepest trough falls below it.
+  TextureData chop = make("water_height", json{{"choppiness", 0.6}}, 128);
+  const auto [lo, hi] = std::minmax_element(chop.texels.begin(), chop.texels.end());
+  CHECK_MSG(*hi > -*lo, std::to_string(*hi) + " " + std::to_string(*lo));
+}
+
 }  // namespace
 
 int test_texture_values(int, char*[]) {
@@ -186,5 +236,6 @@ int test_texture_values(int, char*[]) {
   check_bricks_levels();
   check_normal_map();
   check_input_errors();
+  check_water_height();
   return TEST_RESULT();
 }
