@@ -26,7 +26,7 @@ add_test(NAME cli.reference_never_quoted
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_reference_secrecy.sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/work/reference_never_quoted
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.reference_never_quoted PROPERTIES LABELS cli TIMEOUT 180)
+set_tests_properties(cli.reference_never_quoted PROPERTIES LABELS cli TIMEOUT 400)   # grades two labs cold, references included
 
 # Exercise objects linked per draw: an unused broken or clashing file costs nothing, a wrong
 # signature is located in the student's file.

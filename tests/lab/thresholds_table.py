@@ -23,6 +23,19 @@ print("| check | pass needs | worst correct rewrite | closest known mistake | ma
 print("|---|---|---|---|---|")
 named = total = 0
 for c in spec["checks"]:
+    if c.get("compare") == "stress":
+        # Graded by the share of the stress's inputs that stay finite and within its bound (against
+        # double precision): the points are the metric, and a stress check never diagnoses.
+        name = c["name"]
+        goods = {**merged.get("equivalents", {}).get(name, {}), **merged.get("reference", {}).get(name, {})}
+        bads = {n: r for n, r in merged.get("mistakes", {}).get(name, {}).items() if r["points"] < r["max_points"] - 1e-9}
+        good = min(goods.items(), key=lambda kv: kv[1]["points"], default=None)
+        bad = max(bads.items(), key=lambda kv: kv[1]["points"], default=None)
+        share = lambda r: r["points"] / r["max_points"]
+        gtxt = f"{good[0]}: {share(good[1]):.0%} of inputs" if good else "—"
+        btxt = f"{bad[0]}: {share(bad[1]):.0%} of inputs" if bad else "—"
+        print(f"| `{name}` | stress `{c['stress']}`: every input finite and within its bound | {gtxt} | {btxt} | — |")
+        continue
     name, req = c["name"], c["require"]
     values = c.get("compare") == "values"
     # A values check bounds either the largest difference or the share of texels over a tolerance.
@@ -49,7 +62,7 @@ for c in spec["checks"]:
         good = max(goods.items(), key=lambda kv: metric(kv[1]), default=None)
         bad = min(bads.items(), key=lambda kv: metric(kv[1]), default=None)
         thr = req["over_tolerance_max" if share else "max_abs_max"]
-        gm = f"{thr / max(metric(good[1]), 1e-12):.3g}× below" if good else "—"
+        gm = ("exact" if metric(good[1]) == 0 else f"{thr / metric(good[1]):.3g}× below") if good else "—"
         bm = f"{metric(bad[1]) / thr:.3g}× above" if bad else "—"
         gtxt = f"{good[0]}: {metric(good[1]):.3g}" if good else "—"
         btxt = f"{bad[0]}: {metric(bad[1]):.3g}" if bad else "—"

@@ -105,7 +105,7 @@ wait_for $work/go
 frames 3
 screenshot $work/after.png
 SCRIPT
-    "$shadelab" view parallax --submission "$sub" "${common[@]}" --script "$work/script" >"$work/out.txt" 2>&1 &
+    "$shadelab" view parallax --submission "$sub" "${common[@]}" --script "$work/script" --lang en >"$work/out.txt" 2>&1 &   # the English wording is asserted
     viewer=$!
     for _ in $(seq 600); do [ -s "$work/before.png" ] && break; sleep 0.1; done
     [ -s "$work/before.png" ] || { kill $viewer; fail "no first screenshot: $(cat "$work/out.txt")"; }

@@ -36,6 +36,9 @@ enum class Msg {
   report_submission_title, report_submission_heading, report_plots, report_checks, report_showcase, report_view,
   report_compare, report_submission, report_reference, report_flip_error, report_points_per_check,
   report_points_caption, report_total_distribution, report_score_per_check, report_lab, report_generated, report_not_attempted, report_compile_error,
+  viewer_keys_title, viewer_key_mouse, viewer_key_time, viewer_key_time_none, viewer_key_tab, viewer_key_flip, viewer_key_screenshot, viewer_key_camera,
+  viewer_key_help, viewer_key_quit, viewer_compile_error, viewer_compiles_again, viewer_showing_reference, viewer_showing_submission, viewer_flip_mean, viewer_frame_ms,
+  viewer_panel_compile_error, viewer_help_line, viewer_owner_reference_flag, viewer_owner_missing, viewer_owner_template, viewer_owner_yours, viewer_playing,
   count_  // not a message: the number of keys
 };
 

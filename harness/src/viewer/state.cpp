@@ -11,6 +11,7 @@
 
 #include "shadelab/error.hpp"
 #include "shadelab/grade.hpp"
+#include "shadelab/messages.hpp"
 
 namespace shadelab::viewer {
 namespace fs = std::filesystem;
@@ -142,7 +143,7 @@ std::string ViewerState::summary() const {
     if (std::find(shown.begin(), shown.end(), s.uniform) == shown.end()) shown.push_back(s.uniform);
   for (auto& name : shown) text += fmt::format("{}={:.4g} ", name, uniform_number(name));
   if (!config_.time_uniform.empty())
-    text += fmt::format("{}={:.2f}{} ", config_.time_uniform, uniform_number(config_.time_uniform), playing ? " (playing)" : "");
+    text += fmt::format("{}={:.2f}{} ", config_.time_uniform, uniform_number(config_.time_uniform), playing ? tr(lab_->lang, Msg::viewer_playing) : "");
   for (auto& v : variants_) text += "variant " + v + " ";
   return text;
 }
@@ -155,11 +156,11 @@ std::vector<ExerciseSource> exercise_sources(const Lab& lab, const fs::path& sub
   for (const auto& e : lab.exercises) {
     ExerciseSource s{e.file, false, ""};
     fs::path mine = submission_dir / e.file, tmpl = template_dir / e.file;
-    if (reference_only) s.why = "reference (--reference)";
-    else if (!fs::is_regular_file(mine)) s.why = "reference: not in the submission";
+    if (reference_only) s.why = tr(lab.lang, Msg::viewer_owner_reference_flag);
+    else if (!fs::is_regular_file(mine)) s.why = tr(lab.lang, Msg::viewer_owner_missing);
     else if (!is_template_dir && fs::is_regular_file(tmpl) && read_text(mine) == read_text(tmpl))
-      s.why = "reference: the template, not written yet";
-    else s.from_submission = true, s.why = "yours";
+      s.why = tr(lab.lang, Msg::viewer_owner_template);
+    else s.from_submission = true, s.why = tr(lab.lang, Msg::viewer_owner_yours);
     out.push_back(s);
   }
   return out;

@@ -19,7 +19,7 @@ namespace shadelab::viewer {
 struct ExerciseSource {
   std::string file;
   bool from_submission = false;
-  std::string why;   // "yours", "reference: not in the submission", "reference: the template, not written yet"
+  std::string why;   // "yours", "reference: not in your folder", "reference: the template, not written yet" (in the lab's language)
 };
 
 class ViewerState {

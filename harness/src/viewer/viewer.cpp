@@ -19,6 +19,7 @@
 
 #include "shadelab/error.hpp"
 #include "shadelab/lab.hpp"
+#include "shadelab/messages.hpp"
 #include "shadelab/metrics.hpp"
 #include "shadelab/renderer.hpp"
 #include "shadelab/text.hpp"
@@ -111,12 +112,15 @@ Viewer::~Viewer() {
 }
 
 void Viewer::print_keys() const {
-  fmt::print("shadelab view {}: keys\n", o_.lab);
+  const Lang lang = lab_.lang;
+  fmt::print("{}\n", tr(lang, Msg::viewer_keys_title, o_.lab));
   for (const KeyBinding& k : state_->config().keys) fmt::print("  {:<9} {}\n", k.key, k.label);
-  fmt::print("  {:<9} {}\n  {:<9} {}\n  {:<9} {}\n  {:<9} {}\n  {:<9} {}\n  {:<9} {}\n  {:<9} {}\n  {:<9} {}\n", "mouse",
-             "drag: orbit, wheel: zoom", "T", state_->config().time_uniform.empty() ? "play/pause time (this lab has none)" : "play/pause time",
-             "TAB", "submission <-> reference", "D", "live FLIP difference (submission vs reference)", "S",
-             "screenshot (shadelab-view-N.png)", "R", "reset the camera", "H", "this list", "Q, ESC", "quit");
+  const std::pair<const char*, Msg> own[] = {
+      {"mouse", Msg::viewer_key_mouse},
+      {"T", state_->config().time_uniform.empty() ? Msg::viewer_key_time_none : Msg::viewer_key_time},
+      {"TAB", Msg::viewer_key_tab}, {"D", Msg::viewer_key_flip}, {"S", Msg::viewer_key_screenshot},
+      {"R", Msg::viewer_key_camera}, {"H", Msg::viewer_key_help}, {"Q, ESC", Msg::viewer_key_quit}};
+  for (const auto& [key, text] : own) fmt::print("  {:<9} {}\n", key, tr(lang, text));
   for (const ExerciseSource& s : sources_) fmt::print("  {:<24} {}\n", s.file, s.why);
   std::fflush(stdout);
 }
@@ -164,11 +168,11 @@ void Viewer::draw_frame() {
       std::string text;
       for (auto& d : r.diagnostics) text += printable(d.format()) + "\n";
       if (text.empty()) text = printable(r.message) + "\n";
-      if (text != error_text_) fmt::print(stderr, "compile error (the last good program stays on screen):\n{}", text);
+      if (text != error_text_) fmt::print(stderr, "{}\n{}", tr(lab_.lang, Msg::viewer_compile_error), text);
       error_text_ = text;
       if (have_last_good_) r = renderer_->draw(state_->job(reference_dir_, sources_, false, last_good_dir_));
     } else if (r.outcome == RenderOutcome::ok && !reference_side) {
-      if (!error_text_.empty()) fmt::print(stderr, "compiles again\n");
+      if (!error_text_.empty()) fmt::print(stderr, "{}\n", tr(lab_.lang, Msg::viewer_compiles_again));
       error_text_.clear();
       std::error_code ec;
       fs::remove_all(last_good_dir_, ec);
@@ -219,9 +223,12 @@ void Viewer::draw_panel(double frame_ms) {
   ImGui::SetNextWindowSize(ImVec2(float(std::max(ww - w, 200)), float(wh)));
   ImGui::Begin(lab_.name.c_str(), nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   bool ref = state_->show_reference || o_.reference;
-  ImGui::Text("showing: %s%s", ref ? "the reference" : "the submission", state_->show_difference ? " / FLIP" : "");
-  if (state_->show_difference && flip_mean_ >= 0) ImGui::Text("FLIP mean %.4f (0 = identical)", flip_mean_);
-  ImGui::Text("%.1f ms/frame, draw %.1f ms", frame_ms, last_draw_ms_);
+  const Lang lang = lab_.lang;
+  ImGui::TextUnformatted(
+      tr(lang, ref ? Msg::viewer_showing_reference : Msg::viewer_showing_submission, state_->show_difference ? " / FLIP" : "")
+          .c_str());
+  if (state_->show_difference && flip_mean_ >= 0) ImGui::TextUnformatted(tr(lang, Msg::viewer_flip_mean, flip_mean_).c_str());
+  ImGui::TextUnformatted(tr(lang, Msg::viewer_frame_ms, frame_ms, last_draw_ms_).c_str());
   ImGui::Separator();
   for (const ExerciseSource& s : sources_)
     ImGui::TextColored(s.from_submission ? ImVec4(0.6f, 1, 0.6f, 1) : ImVec4(1, 0.85f, 0.5f, 1), "%s: %s", s.file.c_str(),
@@ -229,7 +236,7 @@ void Viewer::draw_panel(double frame_ms) {
   if (!error_text_.empty()) {
     ImGui::Separator();
     ImGui::PushTextWrapPos(0);
-    ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "compile error, last good program shown:\n%s", error_text_.c_str());
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", tr(lang, Msg::viewer_panel_compile_error, error_text_).c_str());
     ImGui::PopTextWrapPos();
   }
   ImGui::Separator();
@@ -245,7 +252,7 @@ void Viewer::draw_panel(double frame_ms) {
     if (ImGui::Button(fmt::format("{}##{}", k.key, k.line).c_str())) on_key(k.code);
     else ImGui::SameLine(), ImGui::TextUnformatted(k.label.c_str());
   ImGui::TextWrapped("%s", state_->summary().c_str());
-  if (help_) ImGui::TextWrapped("T time, TAB submission/reference, D FLIP, S screenshot, R camera, H keys, Q quit; drag to orbit, wheel to zoom");
+  if (help_) ImGui::TextWrapped("%s", tr(lang, Msg::viewer_help_line).c_str());
   ImGui::End();
   ImGui::Render();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
