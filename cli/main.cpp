@@ -2,6 +2,7 @@
 // Typed errors map to exit codes: 0 ran (whatever the score), 2 bad usage or input, 3 internal
 // (compare: 0 pass, 1 warn, 2 fail, 4 bad usage or input; README says where 1 is used).
 #include <fmt/format.h>
+#include <malloc.h>
 
 #include <cstdio>
 #include <cstring>
@@ -14,6 +15,12 @@
 #include "verbs.hpp"
 
 int main(int argc, char** argv) {
+  // Images of a grade (256 KiB a 128x128 RGBA render, several per view) are over glibc's mmap
+  // threshold: each was a fresh mapping, zero-filled page by page, then unmapped again. Freed
+  // memory kept for reuse took 2 s of page faults and memset out of a 7 s whole-submission grade
+  // (render worker included: it is this executable). 32 MiB is glibc's largest threshold.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 128 << 20);
   // The render worker is this same executable, started by RenderWorker with pipes on fds 3 and 4.
   if (argc == 6 && std::strcmp(argv[1], "__worker") == 0) {
     try {

@@ -3,6 +3,7 @@
 // wall time and the CPU time show the work that the median wall time hides). Where scikit-image
 // is installed, times its SSIM on the same pair in the same run and prints the ratio.
 // Usage: metrics_timing [DATA_DIR [PYTHON]]
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -77,11 +78,18 @@ bool time_skimage(const std::string& python, const shadelab::Image& reference, c
 }  // namespace
 
 int main(int argc, char** argv) {
+  // As shadelab's main does (cli/main.cpp): freed images are kept for reuse, not unmapped, so a
+  // run times the metric and not the page faults of a fresh buffer.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 128 << 20);
   const std::filesystem::path dir = argc > 1 ? argv[1] : SHADELAB_SOURCE_DIR "/../shared/data/flip";
   const std::string python = argc > 2 ? argv[2] : SHADELAB_TIMING_PYTHON;
   using namespace shadelab;
   const Image reference = take_channels(read_image(dir / "reference_512.png"), 3);
   const Image test = take_channels(read_image(dir / "test_512.png"), 3);
+  Image reference_rgba(reference.width, reference.height, 4, 1.0f);  // as a render: RGBA in, RGB out
+  for (std::size_t p = 0; p < std::size_t(reference.width) * reference.height; ++p)
+    for (int c = 0; c < 3; ++c) reference_rgba.pixels[p * 4 + c] = reference.pixels[p * 3 + c];
   const double megapixels = double(reference.width) * reference.height / 1e6;
 
   volatile double sink = 0;
@@ -96,6 +104,7 @@ int main(int argc, char** argv) {
       {"difference_stats", [&] { sink = difference_stats(reference, test).rmse; }},
       {"neighbourhood_failure", [&] { sink = neighbourhood_failure(reference, test); }},
       {"encode_srgb8", [&] { sink = encode_srgb8(reference).pixels[0]; }},
+      {"display_srgb8 (RGBA)", [&] { sink = display_srgb8(reference_rgba).pixels[0]; }},
   };
   std::printf("%dx%d pair, %d runs, %u threads; Mpixel/s from the median and the fastest wall time, and per\n"
               "CPU-second (all threads)\n%-22s %9s %9s %9s %9s %9s %11s\n",

@@ -1,6 +1,8 @@
 // Metrics and image I/O on small images whose expected values are worked out by hand.
 // Usage: test_metrics WORK_DIR
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -198,6 +200,47 @@ void test_maps() {
   check_near(err.at(1, 0, 0), 1.0, 0.0, "abs_error_map: NaN is 1");
 }
 
+// encode_srgb8 and display_srgb8 look the byte up in a table of thresholds: it must be the
+// formula's byte on both sides of every threshold and on a grid across [0, 1] and beyond.
+void test_srgb8_table() {
+  using namespace shadelab;
+  auto from_bits = [](std::uint32_t bits) {
+    float v;
+    std::memcpy(&v, &bits, 4);
+    return v;
+  };
+  long compared = 0, differ = 0;
+  auto compare = [&](float v) {
+    ++compared;
+    if (srgb8_code_by_table(v) != srgb8_code_by_formula(v) && differ++ < 5)
+      std::printf("srgb8 table differs at %.9g: %d, formula %d\n", double(v), srgb8_code_by_table(v),
+                  srgb8_code_by_formula(v));
+  };
+  for (std::uint32_t bits = 0; bits <= 0x3F800000u + 4096; bits += 997) compare(from_bits(bits));
+  for (int k = 1; k < 256; ++k) {
+    // The formula's first value of code k, by bisection over the bit patterns of [0, 1].
+    std::uint32_t lo = 0, hi = 0x3F800001u;
+    while (lo < hi) {
+      const std::uint32_t mid = lo + (hi - lo) / 2;
+      if (srgb8_code_by_formula(from_bits(mid)) >= k) hi = mid;
+      else lo = mid + 1;
+    }
+    for (std::uint32_t d = 0; d < 512; ++d) compare(from_bits(lo - 256 + d));
+  }
+  for (float v : {0.0f, -0.0f, -1.0f, 1.0f, 2.0f, 0.5f, std::numeric_limits<float>::infinity(),
+                  -std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN(),
+                  std::numeric_limits<float>::denorm_min()})
+    compare(v);
+  check(differ == 0, "the sRGB table gives the formula's byte (" + std::to_string(differ) + " of " +
+                         std::to_string(compared) + " values differ)");
+  check(srgb8_code_by_table(0.5f) == 188 && srgb8_code_by_table(1.0f) == 255 && srgb8_code_by_table(0.0f) == 0,
+        "sRGB table: 0.5 -> 188, 1 -> 255, 0 -> 0");
+  const Image linear = from_values(2, 1, 4, {0.5f, 0.2f, 1.0f, 0.5f, std::numeric_limits<float>::quiet_NaN(),
+                                              0.001f, 3.0f, 1.0f});
+  const Image shown = display_srgb8(linear), both = take_channels(encode_srgb8(linear), 3);
+  check(shown.channels == 3 && shown.pixels == both.pixels, "display_srgb8 is take_channels(encode_srgb8(.), 3)");
+}
+
 void test_image_io(const std::filesystem::path& work) {
   using namespace shadelab;
   std::filesystem::remove_all(work);
@@ -263,6 +306,7 @@ int main(int argc, char** argv) {
   test_ssim();
   test_flip();
   test_maps();
+  test_srgb8_table();
   test_image_io(work);
   std::printf("%d failure(s)\n", failures);
   return failures == 0 ? 0 : 1;

@@ -30,6 +30,12 @@ void write_image(const std::filesystem::path& path, const Image& image);
 // Linear → sRGB transfer on the first three channels, alpha kept; result quantised to 8 bits
 // (what a display shows and what the LDR metrics compare). NaN becomes 0, Inf clamps.
 Image encode_srgb8(const Image& linear);
+// display_srgb8(linear) in one pass: the RGB a display shows, what the image
+// metrics compare.
+Image display_srgb8(const Image& linear);
+// The byte encode_srgb8 gives one colour value, by its formula and by the table it uses (tests).
+int srgb8_code_by_formula(float v);
+int srgb8_code_by_table(float v);
 // The first `n` channels of an image (e.g. RGB of an RGBA render).
 Image take_channels(const Image& image, int n);
 

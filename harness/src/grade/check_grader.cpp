@@ -297,7 +297,7 @@ void CheckRun::save(const fs::path& rel, const Image& img) {
 }
 
 Image CheckRun::display(const Image& img) const {
-  return check_.compare == "values" ? take_channels(img, 3) : take_channels(encode_srgb8(img), 3);
+  return check_.compare == "values" ? take_channels(img, 3) : display_srgb8(img);
 }
 
 // A student file that hung in its own (isolated) check hangs wherever it is called: a later

@@ -32,7 +32,7 @@ Evaluation evaluate(const CheckSpec& check, const Image& reference, const Image&
   MetricInputs raw(reference, submission, tolerance, tolerance);
   // An image check measures what a display shows: sRGB, 8 bits, RGB; a values check the floats.
   Image ref8, sub8;
-  if (!values) ref8 = take_channels(encode_srgb8(reference), 3), sub8 = take_channels(encode_srgb8(submission), 3);
+  if (!values) ref8 = display_srgb8(reference), sub8 = display_srgb8(submission);
   MetricInputs shown_storage(values ? reference : ref8, values ? submission : sub8, tolerance, tolerance);
   MetricInputs& shown = values ? raw : shown_storage;
   for (const MetricSpec& spec : metric_registry()) {

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
 #include <system_error>
 
@@ -143,21 +144,101 @@ void write_image(const std::filesystem::path& path, const Image& image) {
   if (ec) throw InputError(fmt::format("cannot move the finished image into place: {}", ec.message()), path);
 }
 
+namespace {
+
+// The byte a display shows for linear v (NaN 0, clamped): the sRGB transfer, rounded. The
+// definition; the grade uses the table below, which gives the same byte.
+int srgb8_code(float v) {
+  v = to_unit_8bit(v);
+  v = v <= 0.0031308f ? v * 12.92f : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+  return int(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+}
+
+// srgb8_code without a pow per value (a grade encodes two images a view; the pow and lround
+// were most of the metrics' time). Over [0, 1] the code rises with v and so with v's bit
+// pattern: code k starts at the pattern first[k], found once by bisection; bucket[] holds the
+// code at the start of each 2^16 patterns, from where at most a few thresholds are passed.
+// tests/metrics/test_metrics.cpp compares it with the formula around every threshold and on a
+// grid of patterns; every float in [0, 1] was compared once when it was written (identical).
+struct Srgb8Table {
+  static constexpr std::uint32_t kOne = 0x3F800000u;  // the bit pattern of 1.0f
+  std::uint32_t first[257];
+  std::uint8_t bucket[(kOne >> 16) + 1];
+  float value[256];
+
+  Srgb8Table() {
+    auto code_of = [](std::uint32_t bits) {
+      float v;
+      std::memcpy(&v, &bits, 4);
+      return srgb8_code(v);
+    };
+    first[0] = 0;
+    for (int k = 1; k <= 256; ++k) {
+      std::uint32_t lo = first[k - 1], hi = kOne + 1;  // the first pattern in [lo, hi) whose code is >= k
+      while (lo < hi) {
+        const std::uint32_t mid = lo + (hi - lo) / 2;
+        if (code_of(mid) >= k) hi = mid;
+        else lo = mid + 1;
+      }
+      first[k] = lo;
+    }
+    for (std::uint32_t i = 0; i <= (kOne >> 16); ++i) {
+      int k = 0;
+      while (k < 255 && first[k + 1] <= (i << 16)) ++k;
+      bucket[i] = std::uint8_t(k);
+    }
+    for (int k = 0; k < 256; ++k) value[k] = float(k) / 255.0f;
+  }
+
+  int code(float v) const {
+    if (!(v > 0.0f)) return 0;  // NaN, negative, zero (and -0)
+    std::uint32_t bits;
+    std::memcpy(&bits, &v, 4);
+    bits = std::min(bits, kOne);  // > 1 and +Inf clamp to 1
+    int k = bucket[bits >> 16];
+    while (bits >= first[k + 1]) ++k;  // first[256] is past 1.0f
+    return k;
+  }
+};
+
+const Srgb8Table& srgb8_table() {
+  static const Srgb8Table table;
+  return table;
+}
+
+// Alpha is quantised, not encoded.
+float quantise8(float v) { return float(std::lround(to_unit_8bit(v) * 255.0f)) / 255.0f; }
+
+}  // namespace
+
 Image encode_srgb8(const Image& linear) {
+  const Srgb8Table& table = srgb8_table();
   Image out = linear;
   const int colour_channels = std::min(linear.channels, 3);
   const std::size_t pixel_count = std::size_t(linear.width) * linear.height;
   for (std::size_t p = 0; p < pixel_count; ++p) {
     float* px = &out.pixels[p * out.channels];
-    for (int c = 0; c < out.channels; ++c) {
-      float v = to_unit_8bit(px[c]);
-      if (c < colour_channels)
-        v = v <= 0.0031308f ? v * 12.92f : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
-      px[c] = float(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)) / 255.0f;
-    }
+    for (int c = 0; c < out.channels; ++c)
+      px[c] = c < colour_channels ? table.value[table.code(px[c])] : quantise8(px[c]);
   }
   return out;
 }
+
+Image display_srgb8(const Image& linear) {
+  if (linear.channels < 3) return display_srgb8(linear);  // says what is wrong
+  const Srgb8Table& table = srgb8_table();
+  Image out(linear.width, linear.height, 3);
+  const std::size_t pixel_count = std::size_t(linear.width) * linear.height;
+  const int stride = linear.channels;
+  const float* in = linear.pixels.data();
+  float* o = out.pixels.data();
+  for (std::size_t p = 0; p < pixel_count; ++p)
+    for (int c = 0; c < 3; ++c) o[p * 3 + c] = table.value[table.code(in[p * stride + c])];
+  return out;
+}
+
+int srgb8_code_by_formula(float v) { return srgb8_code(v); }
+int srgb8_code_by_table(float v) { return srgb8_table().code(v); }
 
 Image take_channels(const Image& image, int n) {
   if (n <= 0 || n > image.channels)

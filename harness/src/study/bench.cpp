@@ -88,7 +88,7 @@ void measure(BenchPoint& p, const Image& truth_srgb, const RenderResult& r) {
   DifferenceStats raw = difference_stats(r.image, r.image);
   p.nan_count = raw.nan_count;
   p.inf_count = raw.inf_count;
-  Image srgb = take_channels(encode_srgb8(r.image), 3);
+  Image srgb = display_srgb8(r.image);
   DifferenceStats d = difference_stats(truth_srgb, srgb);
   p.rmse = d.rmse;
   p.max_abs = d.max_abs;
@@ -139,7 +139,7 @@ BenchResult run_bench(ReferenceRenders& reference, RenderWorker& timing_worker, 
     auto it = truths.find(key);
     if (it == truths.end()) {
       RenderResult r = reference.render_or_throw(job, fmt::format("lab {} bench '{}' truth", lab.name, bench.name));
-      it = truths.emplace(key, take_channels(encode_srgb8(r.image), 3)).first;
+      it = truths.emplace(key, display_srgb8(r.image)).first;
     }
     return it->second;
   };

@@ -29,7 +29,7 @@ ShowcaseResult run_showcase(ReferenceRenders& reference, const ShowcaseSpec& s, 
   for (std::size_t i = 0; i < s.steps.size(); ++i) {
     RenderResult r = step_render(reference, s.program, s.steps[i], view);
     fs::path rel = fs::path(file_slug(lab.name)) / "showcase" / fmt::format("{}_{}.png", file_slug(s.name), i);
-    if (!image_dir.empty() && !r.image.empty()) write_image(image_dir / rel, take_channels(encode_srgb8(r.image), 3));
+    if (!image_dir.empty() && !r.image.empty()) write_image(image_dir / rel, display_srgb8(r.image));
     out.steps.push_back({s.steps[i].label, image_dir.empty() ? "" : rel.string()});
   }
   return out;

@@ -195,7 +195,7 @@ void Viewer::draw_frame() {
     if (hk != heat_key_) {
       RenderResult a = renderer_->render(ref), b = renderer_->render(sub);
       if (a.outcome == RenderOutcome::ok && b.outcome == RenderOutcome::ok) {
-        FlipResult f = flip(take_channels(encode_srgb8(a.image), 3), take_channels(encode_srgb8(b.image), 3));
+        FlipResult f = flip(display_srgb8(a.image), display_srgb8(b.image));
         flip_mean_ = f.mean;
         display_->upload(apply_magma(f.error_map));
       }
