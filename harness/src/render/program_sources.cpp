@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 
 #include "render/renderer_state.hpp"
 #include "shadelab/error.hpp"
@@ -25,6 +27,13 @@ std::string first_version_line(const AssembledSource& glue) {
   for (const auto& line : glue.lines.at(0))
     if (line.find("#version") != std::string::npos) return line;
   return {};
+}
+
+std::string file_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  if (in) text << in.rdbuf();
+  return in ? text.str() : std::string("\0unreadable", 11);
 }
 
 }  // namespace
@@ -73,13 +82,29 @@ ProgramSources Renderer::State::sources(const RenderJob& job, const Lab& lab, co
 
 const CompiledProgram& Renderer::State::program(const RenderJob& job, const Lab& lab, const DrawSpec& draw,
                                                 double& compile_ms) {
-  ProgramSources sources_ = sources(job, lab, draw);
-  std::string key;
-  for (const auto& o : sources_.objects) key += std::to_string(o.type) + "\x1e" + o.source.text + "\x1f";
+  std::string what = lab.name + "\x1e" + draw.vertex.string() + "\x1e" + draw.fragment.string() + "\x1e" +
+                     job.defines.dump() + "\x1e";
+  for (const auto& [name, f] : job.exercise_files)
+    what += name + "=" + f.path + "|" + f.root + "|" + (f.confidential ? "1" : "0") + "\x1e";
+  auto cached = assembled.find(what);
+  const bool fresh = cached != assembled.end() && std::all_of(cached->second.files.begin(), cached->second.files.end(),
+                                                              [](const auto& f) { return file_text(f.first) == f.second; });
+  if (!fresh) {
+    CachedSources entry;
+    entry.sources = sources(job, lab, draw);  // throws for a missing include and the like: nothing cached
+    for (const auto& o : entry.sources.objects) {
+      entry.program_key += std::to_string(o.type) + "\x1e" + o.source.text + "\x1f";
+      for (const auto& file : o.source.files)
+        if (*file.begin() != "<generated>" && std::none_of(entry.files.begin(), entry.files.end(), [&](const auto& f) { return f.first == file; }))
+          entry.files.emplace_back(file, file_text(file));
+    }
+    cached = assembled.insert_or_assign(what, std::move(entry)).first;
+  }
+  const std::string& key = cached->second.program_key;
   auto it = programs.find(key);
   if (it != programs.end()) return it->second;
   auto t0 = RenderClock::now();
-  CompiledProgram p = link_program(sources_, lab);
+  CompiledProgram p = link_program(cached->second.sources, lab);
   compile_ms += ms_since(t0);
   return programs[key] = std::move(p);
 }

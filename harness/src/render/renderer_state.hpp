@@ -50,16 +50,27 @@ struct DrawUniforms {
   double& textures_ms;
 };
 
+// A draw's assembled program as a worker last saw it, and the text of every file it was
+// assembled from: when those read the same, assembling again (includes resolved, paths
+// confined, lines split: a tenth of a worker's time per render) would give the same program.
+struct CachedSources {
+  ProgramSources sources;
+  std::string program_key;  // the key of `programs`
+  std::vector<std::pair<std::filesystem::path, std::string>> files;
+};
+
 struct Renderer::State {
   std::filesystem::path root, cache_dir, display_base;
   GLPlatform* platform = nullptr;
   std::map<std::string, Lab> labs;
   std::map<std::string, CompiledProgram> programs;   // key: assembled sources
+  std::map<std::string, CachedSources> assembled;     // key: the draw's glue, defines and exercise files
   std::map<std::string, GpuMesh> meshes;             // key: lab/mesh
   std::map<std::string, GpuTexture> textures;        // key: lab/texture name
   GLuint fbo = 0, color = 0, depth = 0;
   int fbo_w = 0, fbo_h = 0;
   int textures_generated_total = 0;
+  std::string driver;  // GL_RENDERER and GL_VERSION: part of a cached mip level's key
 
   const Lab& lab(const std::string& name) {
     auto it = labs.find(name);
