@@ -3,6 +3,7 @@
 // and starting threads for each call cost more than filtering a 128x128 view.
 #pragma once
 #include <functional>
+#include <future>
 
 namespace shadelab {
 
@@ -14,5 +15,11 @@ unsigned pool_threads();
 // caller runs its own tasks too, so a busy pool slows a call down but never blocks it. The first
 // exception a task throws is rethrown here once every task has finished.
 void parallel_for(int count, const std::function<void(int)>& task);
+
+// Runs `task` on one long-lived background thread, after the tasks queued before it, and returns
+// its future (the task's exception, if any, comes out of get()). For work that overlaps the
+// caller's: a view's metrics while the worker renders the next view. The thread starts on first
+// use and lives as long as the process; a task may call parallel_for.
+std::future<void> run_in_background(std::function<void()> task);
 
 }  // namespace shadelab

@@ -18,6 +18,7 @@
 #include "shadelab/image.hpp"
 #include "shadelab/stress.hpp"
 #include "shadelab/text.hpp"
+#include "shadelab/thread_pool.hpp"
 #include "shadelab/util.hpp"
 #include "shadelab/verdict.hpp"
 
@@ -70,14 +71,35 @@ CheckResult CheckRun::run() {
   // The reference renders run on the reference worker in a second thread while the submission
   // renders here: two processes on two cores. A compile error is the same on every view, so
   // the submission stops at the first one; a timeout would repeat on every view, so it stops there too.
-  std::atomic<std::size_t> views_needed{views_.size()};  // the reference stops at the submission's last
+  const std::size_t n = views_.size();
+  std::atomic<std::size_t> views_needed{n};  // the reference stops at the submission's last
+  std::vector<std::promise<RenderResult>> reference_promises(n);
+  std::vector<std::shared_future<RenderResult>> reference_views;
+  for (auto& p : reference_promises) reference_views.push_back(p.get_future().share());
   auto reference_future = std::async(std::launch::async, [&] {
-    std::vector<RenderResult> out;
-    for (std::size_t i = 0; i < views_.size() && i < views_needed; ++i)
-      out.push_back(c_.reference.render(c_.reference.job(check_.program, check_.defines, views_[i], {}, res_)));
-    return out;
+    std::size_t i = 0;
+    try {
+      for (; i < n && i < views_needed; ++i)
+        reference_promises[i].set_value(
+            c_.reference.render(c_.reference.job(check_.program, check_.defines, views_[i], {}, res_)));
+    } catch (...) {
+      for (std::size_t k = i; k < n; ++k) reference_promises[k].set_exception(std::current_exception());
+      throw;
+    }
   });
   std::vector<RenderResult> submissions;
+  submissions.reserve(n);  // judged in the background by reference: never moved
+  // A view that rendered is judged (its metrics) in the background while the next one renders;
+  // the verdicts are taken in view order below, so the first error is still the first view's.
+  std::vector<ViewResult> judged(n);
+  std::vector<std::future<void>> judging;
+  struct WaitAll {  // the background tasks use this frame: it is left only once they are done
+    std::vector<std::future<void>>& tasks;
+    ~WaitAll() {
+      for (auto& t : tasks)
+        if (t.valid()) t.wait();
+    }
+  } wait_all{judging};
   std::string unrendered_reason;  // why the views after the submission's last were not rendered
   for (const ViewInstance& view : views_) {
     if (c_.run.budget_exhausted()) {
@@ -87,6 +109,14 @@ CheckResult CheckRun::run() {
     RenderJob job = submission_job(view);
     submissions.push_back(cached_render(job));
     RenderOutcome o = submissions.back().outcome;
+    if (o == RenderOutcome::ok) {
+      const std::size_t vi = submissions.size() - 1;
+      judging.push_back(run_in_background(
+          [this, view = &views_[vi], ref = reference_views[vi], sub = &submissions[vi], out = &judged[vi]] {
+            std::vector<Diagnostic> none;  // a render with an image has no diagnostics to keep
+            *out = judge(*view, ref.get(), *sub, none);
+          }));
+    }
     if (o == RenderOutcome::compile_error || o == RenderOutcome::input_error) break;
     if (o == RenderOutcome::timeout) {
       const std::string where = fmt::format("check {}, view {}", check_.name, view.name);
@@ -101,13 +131,19 @@ CheckResult CheckRun::run() {
     }
   }
   views_needed = submissions.size();
-  std::vector<RenderResult> references = reference_future.get();
+  reference_future.get();
 
   CheckResult result = header();
   std::vector<Diagnostic> diagnostics;
-  for (std::size_t vi = 0; vi < submissions.size(); ++vi) {
+  for (std::size_t vi = 0, next = 0; vi < submissions.size(); ++vi) {
     const RenderResult& sub = submissions[vi];
-    ViewResult v = judge(views_[vi], references[vi], sub, diagnostics);
+    ViewResult v;
+    if (sub.outcome == RenderOutcome::ok) {
+      judging[next++].get();  // rethrows what judging the view threw
+      v = std::move(judged[vi]);
+    } else {
+      v = judge(views_[vi], reference_views[vi].get(), sub, diagnostics);
+    }
     result.views.push_back(v);
     // A compile error is the same on every view: the views not rendered share its verdict.
     if (sub.outcome == RenderOutcome::compile_error || sub.outcome == RenderOutcome::input_error) {

@@ -6,6 +6,7 @@
 #include <condition_variable>
 #include <deque>
 #include <exception>
+#include <future>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -86,6 +87,50 @@ private:
   std::vector<std::thread> workers_;
 };
 
+// One thread, one queue: tasks run in the order queued.
+class Background {
+public:
+  Background() : thread_([this] { work(); }) {}
+  ~Background() {
+    {
+      std::lock_guard lock(mutex_);
+      stopping_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  std::future<void> run(std::function<void()> task) {
+    std::packaged_task<void()> packaged(std::move(task));
+    std::future<void> done = packaged.get_future();
+    {
+      std::lock_guard lock(mutex_);
+      queue_.push_back(std::move(packaged));
+    }
+    wake_.notify_one();
+    return done;
+  }
+
+private:
+  void work() {
+    std::unique_lock lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+      if (queue_.empty()) return;  // stopping, nothing left
+      std::packaged_task<void()> task = std::move(queue_.front());
+      queue_.pop_front();
+      lock.unlock();
+      task();  // an exception goes to the task's future
+      lock.lock();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<std::packaged_task<void()>> queue_;
+  bool stopping_ = false;
+  std::thread thread_;  // last: started once the members it uses exist
+};
+
 Pool& pool() {
   static Pool instance;
   return instance;
@@ -94,6 +139,11 @@ Pool& pool() {
 }  // namespace
 
 unsigned pool_threads() { return pool().threads(); }
+
+std::future<void> run_in_background(std::function<void()> task) {
+  static Background background;
+  return background.run(std::move(task));
+}
 
 void parallel_for(int count, const std::function<void(int)>& task) {
   if (count <= 0) return;
