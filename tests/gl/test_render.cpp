@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   fmt::print("{}\n", platform->description());
   fs::path root = fixtures / "root";
   Lab lab = load_lab(root / "labs" / "tiny");
+  fs::remove_all(cache / "textures" / "mips");  // the first renderer makes the mip levels, the second loads them
   Renderer renderer(*platform, root, cache, fs::current_path());
   const ViewInstance side = view_instance(lab, "side");
   auto job_for = [&](const fs::path& submission) {
@@ -49,6 +50,19 @@ int main(int argc, char** argv) {
   for (int y = 0; y < 48; ++y)
     for (int x = 0; x < 64; ++x) red += a.image.at(x, y, 0), blue += a.image.at(x, y, 2);
   EXPECT(red > 10 && std::abs(blue / red - 0.25) < 1e-3, "tint ratio {}", blue / red);
+
+  // A second worker uploads the mip levels the first one cached (read back after glGenerateMipmap):
+  // the same texels, so the same frame (the quad is minified here: levels above 0 are sampled).
+  std::size_t mip_files = 0;
+  for (auto& f : fs::directory_iterator(cache / "textures" / "mips")) mip_files += f.path().extension() == ".mip";
+  EXPECT(mip_files == 1, "the checker's mip levels are cached once: {} files", mip_files);
+  {
+    Renderer second(*platform, root, cache, fs::current_path());
+    RenderResult c = second.render(job_for(root / "reference"));
+    EXPECT(c.outcome == RenderOutcome::ok && c.image.pixels.size() == a.image.pixels.size() &&
+               std::memcmp(a.image.pixels.data(), c.image.pixels.data(), a.image.pixels.size() * sizeof(float)) == 0,
+           "a render with the cached mip levels differs from the one that made them");
+  }
 
   // The template samples no texture: nothing is generated for it.
   Renderer fresh(*platform, root, cache / "fresh", fs::current_path());

@@ -279,6 +279,9 @@ GpuTexture& Renderer::State::texture(const Lab& lab, const TextureSpec& spec, co
   }
   if (missing.empty()) return t;
   glGenerateMipmap(t.target);
+  // llvmpipe queues the generation as draws; a read through the sRGB view below does not wait for
+  // them (it read zeros when the machine was busy), so wait here.
+  glFinish();
   // Read back in the stored type, so that uploading it later gives the same texels bit for bit.
   bool ok = true;
   RawLevels raw(t, fi, levels);
