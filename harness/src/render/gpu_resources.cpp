@@ -55,7 +55,7 @@ struct MipChain {
   std::vector<std::vector<unsigned char>> levels;  // [level - 1]
 };
 
-constexpr char kMipMagic[8] = {'S', 'H', 'L', 'M', 'I', 'P', '0', '1'};
+constexpr char kMipMagic[8] = {'S', 'H', 'L', 'M', 'I', 'P', '0', '2'};
 
 std::size_t level_bytes(const FormatInfo& fi, int width, int height, int level) {
   return std::size_t(std::max(1, width >> level)) * std::max(1, height >> level) * fi.channels * fi.bytes;
