@@ -167,6 +167,13 @@ std::filesystem::path lab_submission_dir(const std::string& submission, const st
   return dir;
 }
 
+void add_lang_option(CLI::App* verb, std::string& lang) {
+  verb->add_option("--lang", lang,
+                   "language of the student-facing text (titles, hints, check messages): en or fr; default: each "
+                   "lab's [lab] lang")
+      ->check(CLI::IsMember({"en", "fr"}));
+}
+
 void require_declared(const std::string& option, const std::string& table, const std::vector<std::string>& asked,
                       const std::vector<std::string>& declared, const std::string& lab_name,
                       const std::filesystem::path& lab_toml) {

@@ -26,7 +26,7 @@ add_test(NAME cli.reference_never_quoted
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_reference_secrecy.sh $<TARGET_FILE:shadelab> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/work/reference_never_quoted
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.reference_never_quoted PROPERTIES LABELS cli TIMEOUT 180)
+set_tests_properties(cli.reference_never_quoted PROPERTIES LABELS cli TIMEOUT 400)   # grades two labs cold, references included
 
 # Exercise objects linked per draw: an unused broken or clashing file costs nothing, a wrong
 # signature is located in the student's file.
@@ -88,3 +88,6 @@ add_cli_cases(cli.uniforms uniform_cases.sh project set_typo sweep_axis_typo che
 add_cli_cases(cli.mutate mutate_cases.sh fixtures tiny_verdicts max_mutants bad_input report_section)
 add_cli_cases(cli.mutate mutate_cases.sh project parallax_uv_all_killed)
 set_tests_properties(cli.mutate.parallax_uv_all_killed PROPERTIES LABELS "cli;slow" TIMEOUT 600)
+
+# Student-facing text in French and English: --lang and [lab] lang, bad language tables (issue 10).
+add_cli_cases(cli.lang language_cases.sh project known_mistake_fr_en bad_language_table lang_option_values)
