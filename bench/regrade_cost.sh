@@ -13,6 +13,7 @@ trap 'rm -rf "$work"' EXIT
 cp -r reference "$work/sub"
 
 cpu=()
+tag=$(date +%s%N)
 seconds() { # seconds [GRADE OPTIONS...]: wall time of one grade of the whole submission, in s (CPU in $work/cpu)
   local start end
   start=$(date +%s.%N)
@@ -36,7 +37,9 @@ for ((i = 0; i < runs; ++i)); do
 done
 read -r edited_renders edited_hits <<<"$(renders)"
 for ((i = 0; i < runs; ++i)); do
-  echo "float edit_$i() { return $i.0; }" >> "$work/sub/parallax/parallax_limited.glsl"
+  # A name never used before: the same edit made again would be served by Mesa's on-disk shader
+  # cache (keyed by the source), which is not what a student's new edit gets.
+  echo "float edit_${tag}_$i() { return $i.0; }" >> "$work/sub/parallax/parallax_limited.glsl"
   coded+=("$(seconds)"); coded_cpu+=("$(cpu_s)")
 done
 read -r coded_renders coded_hits <<<"$(renders)"
