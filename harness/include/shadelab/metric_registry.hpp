@@ -47,6 +47,7 @@ struct MetricSpec {
   std::string_view name;         // JSON key, sweep `metric`, compare's METRIC
   std::string_view threshold;    // lab.toml key prefix: THRESHOLD_min (higher is better) or _max; "" = none
   std::string_view label;        // verdict messages: "SSIM 0.71 < 0.98"
+  std::string_view label_fr;     // the same in French (--lang fr)
   std::string_view table_label;  // the report's metric table
   std::string_view column;       // the report's per-view table heading; "" = not a column
   std::string_view note;         // compare's table: what it measures

@@ -30,8 +30,10 @@ struct Evaluation {
 Evaluation evaluate(const CheckSpec& check, const Image& reference, const Image& submission, bool want_flip = false,
                     Image* heatmap = nullptr, Lang lang = Lang::en);
 
-// The first threshold of `thresholds` that `metrics` breaks, as "LABEL value < limit"; "" when all hold.
-std::string broken_threshold(const Thresholds& thresholds, const std::map<std::string, double>& metrics);
+// The first threshold of `thresholds` that `metrics` breaks, as "LABEL value < limit" (the label
+// in `lang`); "" when all hold.
+std::string broken_threshold(const Thresholds& thresholds, const std::map<std::string, double>& metrics,
+                             Lang lang = Lang::en);
 
 // The verdict of a render that gave no image: timeout, crash, otherwise fail.
 Status status_of(RenderOutcome outcome);

@@ -10,16 +10,17 @@
 
 namespace shadelab {
 
-std::string broken_threshold(const Thresholds& t, const std::map<std::string, double>& m) {
+std::string broken_threshold(const Thresholds& t, const std::map<std::string, double>& m, Lang lang) {
   for (const MetricSpec& spec : metric_registry()) {
+    const std::string_view label = lang == Lang::fr ? spec.label_fr : spec.label;
     const std::string name(spec.name);
     auto limit = t.limits.find(name);
     auto value = m.find(name);
     if (limit == t.limits.end() || value == m.end()) continue;
     if (spec.better == Better::higher && value->second < limit->second)
-      return fmt::format("{} {:.4g} < {:.4g}", spec.label, value->second, limit->second);
+      return fmt::format("{} {:.4g} < {:.4g}", label, value->second, limit->second);
     if (spec.better == Better::lower && !(value->second <= limit->second))
-      return fmt::format("{} {:.4g} > {:.4g}", spec.label, value->second, limit->second);
+      return fmt::format("{} {:.4g} > {:.4g}", label, value->second, limit->second);
   }
   return {};
 }
@@ -54,10 +55,10 @@ Evaluation evaluate(const CheckSpec& check, const Image& reference, const Image&
     e.reason = tr(lang, Msg::nonfinite_values, d.nan_count, d.inf_count);
     return e;
   }
-  if (std::string s = broken_threshold(check.require, e.metrics); !s.empty()) {
+  if (std::string s = broken_threshold(check.require, e.metrics, lang); !s.empty()) {
     e.status = Status::fail;
     e.reason = s;
-  } else if (std::string w = broken_threshold(check.expect, e.metrics); !w.empty()) {
+  } else if (std::string w = broken_threshold(check.expect, e.metrics, lang); !w.empty()) {
     e.status = Status::warn;
     e.reason = w;
   }
