@@ -141,6 +141,13 @@ int main() {
   // Values out of range or not integers, where a count or a size is expected.
   expect_error(base, "negative_random_views", "random_views = 2", "random_views = -1", {"between 0 and 1000"}, 0);
   expect_error(base, "fractional_random_views", "random_views = 2", "random_views = 1.5", {"must be an integer"}, 0);
+  // A check's random views narrowed: within the lab's range, and only where it has random views.
+  expect_error(base, "random_polar_outside", "random_views = 2", "random_views = 2\nrandom_polar_deg = [30.0, 80.0]",
+               {"'random_polar_deg'", "leaves [random_views]' range [0, 60]"}, 0);
+  expect_error(base, "random_polar_reversed", "random_views = 2", "random_views = 2\nrandom_polar_deg = [50.0, 20.0]",
+               {"not a range"}, 0);
+  expect_error(base, "random_azimuth_no_views", "random_views = 2", "random_views = 0\nrandom_azimuth_deg = [0.0, 90.0]",
+               {"'random_azimuth_deg'", "it has none"}, 0);
   expect_error(base, "bad_check_resolution", "points = 3.0", "points = 3.0\nresolution = [-8, 64]",
                {"two integers between 1 and 4096"}, 0);
   expect_error(base, "bad_texture_size", "size = 64", "size = -4", {"between 1 and 8192"}, 0);

@@ -114,6 +114,8 @@ struct CheckSpec {
   nlohmann::json defines = nlohmann::json::object();
   std::vector<std::string> views;
   int random_views = 0;
+  // Narrower ranges than [random_views]' for this check's random views (where its exercise shows).
+  std::optional<std::array<float, 2>> random_polar_deg, random_azimuth_deg;
   std::vector<nlohmann::json> params{nlohmann::json::object()};
   std::optional<std::array<int, 2>> resolution;
   double points = 1.0;

@@ -95,7 +95,7 @@ void read_checks(TableReader& top, Lab& lab) {
       r.fail("compare", "use image, values or stress");
     if (c.compare == "stress") {
       // Everything it renders is its [[stress]]'s (read later: link_stress_checks fills it in).
-      for (const char* key : {"program", "defines", "views", "random_views", "params", "resolution", "require",
+      for (const char* key : {"program", "defines", "views", "random_views", "random_polar_deg", "random_azimuth_deg", "params", "resolution", "require",
                               "expect", "accept"})
         if (r.node(key))
           r.fail(key, fmt::format("a stress check takes no '{}': its program, inputs and bounds are those of the "
@@ -121,6 +121,21 @@ void read_checks(TableReader& top, Lab& lab) {
     c.random_views = r.integer("random_views", 0, 0, 1000);
     if (c.random_views > 0 && !lab.random_views) r.fail("random_views", "needs a [random_views] table");
     if (c.views.empty() && c.random_views == 0) r.fail("views", "a check needs at least one view");
+    // random_polar_deg / random_azimuth_deg: this check's random views inside [random_views]' ranges.
+    auto narrower = [&](const char* key, const std::array<float, 2>& lab_range, std::optional<std::array<float, 2>>& out) {
+      if (!r.node(key)) return;
+      if (c.random_views == 0) r.fail(key, "narrows the check's random views, but it has none (random_views = N)");
+      auto v = r.numbers(key, 2, 2, {lab_range[0], lab_range[1]});
+      if (v[0] > v[1]) r.fail(key, fmt::format("[{}, {}] is not a range: give [min, max]", v[0], v[1]));
+      if (v[0] < lab_range[0] || v[1] > lab_range[1])
+        r.fail(key, fmt::format("[{}, {}] leaves [random_views]' range [{}, {}]: narrow it, or widen the lab's", v[0],
+                                v[1], lab_range[0], lab_range[1]));
+      out = std::array<float, 2>{float(v[0]), float(v[1])};
+    };
+    if (lab.random_views) {
+      narrower("random_polar_deg", lab.random_views->polar_deg, c.random_polar_deg);
+      narrower("random_azimuth_deg", lab.random_views->azimuth_deg, c.random_azimuth_deg);
+    }
     c.params = read_param_sets(r, lab, c.program);
     if (r.node("resolution")) c.resolution = read_resolution(r, lab.resolution);
     c.points = r.num("points", 1.0);

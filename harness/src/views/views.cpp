@@ -83,9 +83,11 @@ std::vector<ViewInstance> expand_views(const Lab& lab, const CheckSpec& check, s
     glm::vec3 axis = glm::normalize(r.axis);
     glm::vec3 e1 = glm::normalize(glm::cross(axis, std::abs(axis.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
     glm::vec3 e2 = glm::cross(axis, e1);
+    const std::array<float, 2> polar_deg = check.random_polar_deg.value_or(r.polar_deg);
+    const std::array<float, 2> azimuth_deg = check.random_azimuth_deg.value_or(r.azimuth_deg);
     for (int i = 0; i < check.random_views; ++i) {
-      float polar = glm::radians(r.polar_deg[0] + float(unit(rng)) * (r.polar_deg[1] - r.polar_deg[0]));
-      float az = glm::radians(r.azimuth_deg[0] + float(unit(rng)) * (r.azimuth_deg[1] - r.azimuth_deg[0]));
+      float polar = glm::radians(polar_deg[0] + float(unit(rng)) * (polar_deg[1] - polar_deg[0]));
+      float az = glm::radians(azimuth_deg[0] + float(unit(rng)) * (azimuth_deg[1] - azimuth_deg[0]));
       float dist = r.distance[0] + float(unit(rng)) * (r.distance[1] - r.distance[0]);
       glm::vec3 dir = std::cos(polar) * axis + std::sin(polar) * (std::cos(az) * e1 + std::sin(az) * e2);
       ViewInstance vi;
