@@ -45,14 +45,14 @@ void require_ssim_input(const Image& reference, const Image& test, const char* m
                                  reference.width, reference.height, kSsimTaps, kSsimTaps));
 }
 
-detail::SsimBand band_of(const Image& reference, const Image& test, int channel, int y0, int y1) {
+detail::SsimBand band_of(const Image& reference, const Image& test, int y0, int y1) {
   detail::SsimBand band;
   band.reference = reference.pixels.data();
   band.test = test.pixels.data();
   band.width = reference.width;
   band.height = reference.height;
   band.stride = reference.channels;
-  band.channel = channel;
+  band.channels = std::min(reference.channels, 3);
   band.y0 = y0;
   band.y1 = y1;
   band.weights = gaussian_weights().data();
@@ -68,24 +68,20 @@ double ssim(const Image& reference, const Image& test) {
   require_ssim_input(reference, test, "ssim");
   const int channels = std::min(reference.channels, 3);
   const int w = reference.width, h = reference.height;
-  // Per-row sums added in row order afterwards: the result does not depend on the thread split.
-  std::vector<double> row_sums(std::size_t(channels) * h, 0.0);
+  // Per-row sums (all channels) added in row order afterwards: the result does not depend on the
+  // thread split.
+  std::vector<double> row_sums(std::size_t(h), 0.0);
   detail::parallel_rows(h, work_per_row(w, channels), [&](int y0, int y1) {
-    for (int c = 0; c < channels; ++c) {
-      detail::SsimBand band = band_of(reference, test, c, y0, y1);
-      band.row_sums = &row_sums[std::size_t(c) * h + y0];
-      detail::ssim_band(band);
-    }
+    detail::SsimBand band = band_of(reference, test, y0, y1);
+    band.row_sums = &row_sums[std::size_t(y0)];
+    detail::ssim_band(band);
   });
-  const double cropped_pixels = double(w - 2 * kSsimRadius) * double(h - 2 * kSsimRadius);
-  double total = 0.0;
-  for (int c = 0; c < channels; ++c) {
-    double sum = 0.0;
-    // skimage ignores a band of the filter radius around the border, where the window is mirrored.
-    for (int y = kSsimRadius; y < h - kSsimRadius; ++y) sum += row_sums[std::size_t(c) * h + y];
-    total += sum / cropped_pixels;
-  }
-  return total / channels;
+  // skimage ignores a band of the filter radius around the border, where the window is mirrored;
+  // the mean over channels of each channel's mean is the mean over all their values.
+  const double cropped_values = double(w - 2 * kSsimRadius) * double(h - 2 * kSsimRadius) * channels;
+  double sum = 0.0;
+  for (int y = kSsimRadius; y < h - kSsimRadius; ++y) sum += row_sums[std::size_t(y)];
+  return sum / cropped_values;
 }
 
 Image ssim_map(const Image& reference, const Image& test) {
@@ -94,13 +90,9 @@ Image ssim_map(const Image& reference, const Image& test) {
   const int w = reference.width, h = reference.height;
   Image out(w, h, 1, 0.0f);
   detail::parallel_rows(h, work_per_row(w, channels), [&](int y0, int y1) {
-    std::vector<double> sum(std::size_t(y1 - y0) * w, 0.0);
-    for (int c = 0; c < channels; ++c) {
-      detail::SsimBand band = band_of(reference, test, c, y0, y1);
-      band.map = sum.data();
-      detail::ssim_band(band);
-    }
-    for (std::size_t i = 0; i < sum.size(); ++i) out.pixels[std::size_t(y0) * w + i] = float(sum[i] / channels);
+    detail::SsimBand band = band_of(reference, test, y0, y1);
+    band.map = &out.pixels[std::size_t(y0) * w];
+    detail::ssim_band(band);
   });
   return out;
 }
