@@ -1,5 +1,8 @@
 // Metrics and image I/O on small images whose expected values are worked out by hand.
 // Usage: test_metrics WORK_DIR
+#include <random>
+#include <vector>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -114,6 +117,80 @@ void test_ssim() {
     threw = true;
   }
   check(threw, "ssim on images smaller than the 11x11 window throws InputError");
+}
+
+// SSIM written the plain way, in double: each pixel's 11x11 Gaussian window (scipy 'reflect'
+// borders), its five moments, SSIM, and the mean over the pixels at least the radius from the
+// border, averaged over the first three channels. An independent check of the SIMD kernel's
+// strips, interleaved channels, row pairs, thread bands and non-adjacent (RGBA) channels.
+struct DirectSsim {
+  double mean = 0.0;
+  std::vector<double> map;  // per pixel, averaged over the channels
+};
+DirectSsim direct_ssim(const shadelab::Image& x, const shadelab::Image& y) {
+  const int w = x.width, h = x.height, channels = std::min(x.channels, 3), r = 5;
+  double g[11], total = 0.0;
+  for (int i = 0; i < 11; ++i) total += g[i] = std::exp(-0.5 * (i - r) * (i - r) / (1.5 * 1.5));
+  for (double& v : g) v /= total;
+  auto reflect = [](int i, int n) {
+    while (i < 0 || i >= n) i = i < 0 ? -i - 1 : 2 * n - i - 1;
+    return i;
+  };
+  DirectSsim out;
+  out.map.assign(std::size_t(w) * h, 0.0);
+  double sum = 0.0;
+  for (int c = 0; c < channels; ++c)
+    for (int py = 0; py < h; ++py)
+      for (int px = 0; px < w; ++px) {
+        double mx = 0, my = 0, mxx = 0, myy = 0, mxy = 0;
+        for (int j = 0; j < 11; ++j)
+          for (int i = 0; i < 11; ++i) {
+            const double weight = g[i] * g[j];
+            const double a = x.at(reflect(px + i - r, w), reflect(py + j - r, h), c);
+            const double b = y.at(reflect(px + i - r, w), reflect(py + j - r, h), c);
+            mx += weight * a, my += weight * b, mxx += weight * a * a, myy += weight * b * b, mxy += weight * a * b;
+          }
+        const double c1 = 1e-4, c2 = 9e-4;
+        const double value = (2 * mx * my + c1) * (2 * (mxy - mx * my) + c2) /
+                             ((mx * mx + my * my + c1) * (mxx - mx * mx + myy - my * my + c2));
+        out.map[std::size_t(py) * w + px] += value / channels;
+        if (px >= r && px < w - r && py >= r && py < h - r) sum += value;
+      }
+  out.mean = sum / (double(w - 2 * r) * (h - 2 * r) * channels);
+  return out;
+}
+
+void test_ssim_against_direct() {
+  using namespace shadelab;
+  std::mt19937 rng(15122026);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  std::normal_distribution<float> noise(0.0f, 0.03f);
+  // Widths across several strips and ragged last strips, odd heights (an odd last row in a
+  // band), 1 to 4 channels (RGBA: the 4th is ignored), and a size that the pool splits in bands.
+  const int shapes[][3] = {{11, 11, 1}, {23, 17, 1}, {15, 13, 2}, {64, 48, 3}, {37, 29, 4}, {131, 77, 3}};
+  for (const auto& shape : shapes) {
+    const int w = shape[0], h = shape[1], channels = shape[2];
+    Image x(w, h, channels), y(w, h, channels);
+    for (int py = 0; py < h; ++py)
+      for (int px = 0; px < w; ++px)
+        for (int c = 0; c < channels; ++c) {
+          // A smooth field, a flat patch and noise, so windows range from flat to busy.
+          const float smooth = 0.5f + 0.4f * std::sin(0.21f * px + 0.7f * c) * std::cos(0.17f * py);
+          const float base = px < w / 3 ? 0.2f : (px % 7 < 3 ? unit(rng) : smooth);
+          x.at(px, py, c) = base;
+          y.at(px, py, c) = std::fmin(1.0f, std::fmax(0.0f, base + noise(rng)));
+        }
+    const DirectSsim expected = direct_ssim(x, y);
+    const std::string name = std::to_string(w) + "x" + std::to_string(h) + "x" + std::to_string(channels);
+    // Both in double; they differ only in the order of the sums (1e-15 here).
+    check_near(ssim(x, y), expected.mean, 1e-12, "ssim vs direct double " + name);
+    const Image map = ssim_map(x, y);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < expected.map.size(); ++i)
+      worst = std::max(worst, std::fabs(double(map.pixels[i]) - expected.map[i]));
+    // The map is stored in float: within float's rounding of values up to 1.
+    check_near(worst, 0.0, 1e-7, "ssim_map vs direct double, largest difference " + name);
+  }
 }
 
 // Hunt-adjusted L*a*b* of a linear RGB colour, in double, from the CIE definitions.
@@ -304,6 +381,7 @@ int main(int argc, char** argv) {
   test_difference_stats();
   test_neighbourhood();
   test_ssim();
+  test_ssim_against_direct();
   test_flip();
   test_maps();
   test_srgb8_table();

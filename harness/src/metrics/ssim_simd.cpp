@@ -1,10 +1,15 @@
-// SSIM's separable Gaussian filtering of the moments (x, y, x² + y², xy), the vectors as wide as
-// the CPU allows (Highway, compiled once per target in simd_targets.hpp). A row is filtered as
-// its interleaved channel values (taps `channels` values apart), so every channel of a pixel is
-// done in the same pass and the image rows are read by vector, not a value at a time.
-// Horizontal passes of the last 11 rows live in a ring, so a band streams through cache and
-// nothing image-sized is allocated; the vertical pass keeps its 4 sums in registers and turns
-// them into SSIM at once.
+// SSIM's separable Gaussian filtering of the moments (x, y, x² + y², xy) in double, the vectors
+// as wide as the CPU allows (Highway, compiled once per target in simd_targets.hpp).
+// - A row is filtered as its interleaved channel values (taps `channels` values apart), so all
+//   channels of a pixel go through one pass and the image is read by vector.
+// - Column strips keep the ring of horizontally filtered rows in L1; the image rows a strip will
+//   need are prefetched (a strip walks down the image at a stride the hardware does not follow).
+// - The horizontal pass forms the four products from the two values loaded at each tap instead
+//   of filtering four stored product rows: half the loads, which are what it waits on.
+// - The vertical pass makes two output rows per step from 12 ring rows loaded once, keeps its
+//   sums in registers and turns them into SSIM at once. Nothing image-sized is allocated.
+// Double, not float: in float E[x²] - E[x]² cancels to ~1e-8, which SSIM divides by C2 = 9e-4
+// (measured: up to 2e-5 per pixel, 7e-7 on the mean of a 64x64 render pair; see the README).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "metrics/ssim_simd.cpp"
 #include "metrics/simd_targets.hpp"
@@ -14,7 +19,6 @@
 #include <hwy/cache_control.h>
 
 #include <algorithm>
-#include <cstdint>
 
 #include "metrics/ssim_kernel.hpp"
 
@@ -24,9 +28,10 @@ namespace shadelab::detail {
 // x, y, x² + y², xy: SSIM needs the two variances only as a sum, so four fields do for five.
 inline constexpr int kSsimFields = 4;
 // Values (not pixels) per column strip, rounded up to whole pixels of whole vectors: the ring
-// (4 fields x 11 rows) stays in L1, and wider strips filter fewer halo columns twice.
+// (4 fields x 12 rows) stays in L1.
 inline constexpr int kSsimStripValues = 96;
-inline constexpr int kSsimPrefetchRows = 4;
+inline constexpr int kSsimRingRows = kSsimTaps + 1;  // the window rows of two output rows
+inline constexpr int kSsimPrefetchRows = 4;          // how far ahead the image rows are asked for
 inline constexpr double kSsimC1 = 0.01 * 0.01, kSsimC2 = 0.03 * 0.03;  // (K * data_range)^2, range 1
 
 // scipy.ndimage 'reflect' (half-sample symmetric: d c b a | a b c d | d c b a), any distance.
@@ -65,55 +70,31 @@ HWY_INLINE V symmetric_sum(const V* weight, const Tap& tap) {
   return sum;
 }
 
-// Loads one vector of image values (float in memory) as the lane type of d.
-template <class D>
-HWY_INLINE hn::Vec<D> load_values(D d, const float* p) {
-  if constexpr (sizeof(hn::TFromD<D>) == sizeof(float)) {
-    return hn::LoadU(d, p);
-  } else {
-    return hn::PromoteTo(d, hn::LoadU(hn::Rebind<float, D>(), p));
-  }
-}
-
-// Adds the lanes of v into the double accumulator(s) `sum` (float lanes are widened first, so
-// the row sums are kept in double whatever the filtering precision).
-template <class D, class VD>
-HWY_INLINE void add_to_double(D d, hn::Vec<D> v, VD& sum) {
-  if constexpr (sizeof(hn::TFromD<D>) == sizeof(double)) {
-    (void)d;
-    sum = hn::Add(sum, v);
-  } else {
-#if HWY_TARGET != HWY_SCALAR
-    const hn::Repartition<double, D> dd;
-    const hn::Half<D> dh;
-    sum = hn::Add(sum, hn::PromoteTo(dd, hn::LowerHalf(dh, v)));
-    sum = hn::Add(sum, hn::PromoteTo(dd, hn::UpperHalf(dh, v)));
-#endif
-  }
-}
-
-// kC: the channels compared, a constant so that the taps' offsets are too.
-template <int kC, class D>
-void SsimBandT(D d, const SsimBand& b) {
-  using T = hn::TFromD<D>;
-  using V = hn::Vec<D>;
-  const hn::Repartition<double, D> dd;
+// C: the channels compared, a constant so that the taps' offsets are too.
+template <int C>
+void SsimBandC(const SsimBand& b) {
+  const hn::ScalableTag<double> d;
+  const hn::Rebind<float, decltype(d)> df;
+  using V = hn::Vec<decltype(d)>;
   const int lanes = int(hn::Lanes(d));
-  constexpr int C = kC;
   const int w = b.width, h = b.height, R = kSsimRadius, halo = R * C;
   const int row_values = w * C;
   // Whole pixels of whole vectors, so that a strip's SSIM values make whole map pixels.
   const int unit = lanes * C;
   const int strip = (kSsimStripValues + unit - 1) / unit * unit;
   const int padded_len = (strip + 2 * halo + lanes - 1) / lanes * lanes;
-  const std::size_t scratch_values = std::size_t(kSsimFields) * (kSsimTaps * strip + padded_len) + strip;
-  T* scratch = reinterpret_cast<T*>(ssim_scratch((scratch_values * sizeof(T) + sizeof(double) - 1) / sizeof(double)));
-  T* ring = scratch;                                                  // [field][slot][strip]
-  T* padded = ring + std::size_t(kSsimFields) * kSsimTaps * strip;    // [field][padded_len]
-  T* ssim_row = padded + std::size_t(kSsimFields) * padded_len;
+  double* scratch = ssim_scratch(std::size_t(kSsimFields) * kSsimRingRows * strip + 2 * padded_len + 2 * strip);
+  double* ring = scratch;                                                   // [field][slot][strip]
+  double* px = ring + std::size_t(kSsimFields) * kSsimRingRows * strip;     // [padded_len]
+  double* py = px + padded_len;                                             // [padded_len]
+  double* ssim_rows = py + padded_len;                                      // [2][strip], for the map
+  auto ring_row = [&](int field, int v) {
+    const int slot = ((v % kSsimRingRows) + kSsimRingRows) % kSsimRingRows;
+    return ring + (std::size_t(field) * kSsimRingRows + slot) * strip;
+  };
   V weight[kSsimTaps];
-  for (int k = 0; k < kSsimTaps; ++k) weight[k] = hn::Set(d, T(b.weights[k]));
-  const V c1 = hn::Set(d, T(kSsimC1)), c2 = hn::Set(d, T(kSsimC2)), two = hn::Set(d, T(2));
+  for (int k = 0; k < kSsimTaps; ++k) weight[k] = hn::Set(d, b.weights[k]);
+  const V c1 = hn::Set(d, kSsimC1), c2 = hn::Set(d, kSsimC2), two = hn::Set(d, 2.0);
   const bool contiguous = b.stride == C;
 
   for (int x0 = 0; x0 < row_values; x0 += strip) {
@@ -121,22 +102,21 @@ void SsimBandT(D d, const SsimBand& b) {
     // border, where the window is mirrored.
     const int sum_begin = std::max(0, halo - x0), sum_end = std::min(strip, row_values - halo - x0);
     const bool whole_strip_summed = sum_begin == 0 && sum_end == strip;
+
     // Horizontal pass of virtual row v (reflected into the image), values [x0, x0 + strip).
     auto horizontal = [&](int v) {
       const std::size_t row_start = std::size_t(ssim_reflect(v, h)) * w * b.stride;
       const float* ref = b.reference + row_start;
       const float* tst = b.test + row_start;
-      T* px = padded;
-      T* py = padded + padded_len;
-      // padded[i] is value x0 - halo + i; only the first and last strips reach past the image.
+      // px[i] is value x0 - halo + i; only the first and last strips reach past the image.
       const int inside_begin = std::clamp(halo - x0, 0, padded_len);
       const int inside_end = std::clamp(row_values + halo - x0, 0, padded_len);
       auto gather = [&](int i) {
         const int value = x0 - halo + i;
         const int pixel = value >= 0 ? value / C : -((-value + C - 1) / C);
         const std::size_t at = std::size_t(ssim_reflect(pixel, w)) * b.stride + (value - pixel * C);
-        px[i] = T(ref[at]);
-        py[i] = T(tst[at]);
+        px[i] = ref[at];
+        py[i] = tst[at];
       };
       for (int i = 0; i < inside_begin; ++i) gather(i);
       int i = inside_begin;
@@ -144,88 +124,132 @@ void SsimBandT(D d, const SsimBand& b) {
         const float* ref_at = ref + std::ptrdiff_t(x0 - halo);
         const float* tst_at = tst + std::ptrdiff_t(x0 - halo);
         for (; i + lanes <= inside_end; i += lanes) {
-          hn::StoreU(load_values(d, ref_at + i), d, px + i);
-          hn::StoreU(load_values(d, tst_at + i), d, py + i);
+          hn::StoreU(hn::PromoteTo(d, hn::LoadU(df, ref_at + i)), d, px + i);
+          hn::StoreU(hn::PromoteTo(d, hn::LoadU(df, tst_at + i)), d, py + i);
         }
-        for (; i < inside_end; ++i) px[i] = T(ref_at[i]), py[i] = T(tst_at[i]);
-      } else {
+        for (; i < inside_end; ++i) px[i] = ref_at[i], py[i] = tst_at[i];
+      } else {  // RGBA and the like: the values compared are not adjacent
         for (; i < inside_end; ++i) {
           const int value = x0 - halo + i;
           const std::size_t at = std::size_t(value / C) * b.stride + value % C;
-          px[i] = T(ref[at]);
-          py[i] = T(tst[at]);
+          px[i] = ref[at];
+          py[i] = tst[at];
         }
       }
       for (i = inside_end; i < padded_len; ++i) gather(i);
-      // The strip walks down the image a few hundred bytes per row, a stride the hardware
-      // prefetcher does not follow: ask for the rows a few ahead now.
       {
-        const std::size_t ahead = std::size_t(ssim_reflect(v + kSsimPrefetchRows, h)) * w * b.stride +
-                                  std::size_t(std::clamp(x0 - halo, 0, row_values - 1)) / C * b.stride;
-        const std::size_t span = std::size_t(std::min(padded_len, row_values)) / C * b.stride;
+        const int first_pixel = std::clamp(x0 - halo, 0, row_values - 1) / C;
+        const int pixels = std::min(padded_len / C + 1, w - first_pixel);
+        const std::size_t ahead = (std::size_t(ssim_reflect(v + kSsimPrefetchRows, h)) * w + first_pixel) * b.stride;
+        const std::size_t span = std::size_t(pixels) * b.stride;
         for (std::size_t at = 0; at < span; at += 64 / sizeof(float)) {
           hwy::Prefetch(b.reference + ahead + at);
           hwy::Prefetch(b.test + ahead + at);
         }
       }
-      T* pxx_yy = padded + 2 * padded_len;
-      T* pxy = padded + 3 * padded_len;
-      for (int j = 0; j < padded_len; j += lanes) {
-        const V x = hn::Load(d, px + j), y = hn::Load(d, py + j);
-        hn::Store(hn::MulAdd(x, x, hn::Mul(y, y)), d, pxx_yy + j);
-        hn::Store(hn::Mul(x, y), d, pxy + j);
+      double* out0 = ring_row(0, v);
+      double* out1 = ring_row(1, v);
+      double* out2 = ring_row(2, v);
+      double* out3 = ring_row(3, v);
+      for (int x = 0; x < strip; x += lanes) {
+        const double* ax = px + x;
+        const double* ay = py + x;
+        const V xc = hn::LoadU(d, ax + R * C), yc = hn::LoadU(d, ay + R * C);
+        V f0 = hn::Mul(weight[R], xc), f1 = hn::Mul(weight[R], yc);
+        V f2 = hn::Mul(weight[R], hn::MulAdd(xc, xc, hn::Mul(yc, yc)));
+        V f3 = hn::Mul(weight[R], hn::Mul(xc, yc));
+        for (int k = 0; k < R; ++k) {
+          const V x_near = hn::LoadU(d, ax + k * C), x_far = hn::LoadU(d, ax + (kSsimTaps - 1 - k) * C);
+          const V y_near = hn::LoadU(d, ay + k * C), y_far = hn::LoadU(d, ay + (kSsimTaps - 1 - k) * C);
+          f0 = hn::MulAdd(weight[k], hn::Add(x_near, x_far), f0);
+          f1 = hn::MulAdd(weight[k], hn::Add(y_near, y_far), f1);
+          const V squares =
+              hn::MulAdd(x_near, x_near, hn::MulAdd(x_far, x_far, hn::MulAdd(y_near, y_near, hn::Mul(y_far, y_far))));
+          f2 = hn::MulAdd(weight[k], squares, f2);
+          f3 = hn::MulAdd(weight[k], hn::MulAdd(x_near, y_near, hn::Mul(x_far, y_far)), f3);
+        }
+        hn::Store(f0, d, out0 + x);
+        hn::Store(f1, d, out1 + x);
+        hn::Store(f2, d, out2 + x);
+        hn::Store(f3, d, out3 + x);
       }
-      const int slot = ((v % kSsimTaps) + kSsimTaps) % kSsimTaps;
-      for (int f = 0; f < kSsimFields; ++f) {
-        const T* in = padded + std::size_t(f) * padded_len;
-        T* out = ring + (std::size_t(f) * kSsimTaps + slot) * strip;
-        for (int x = 0; x < strip; x += lanes)
-          hn::Store(symmetric_sum(weight, [&](int k) { return hn::LoadU(d, in + x + k * C); }), d, out + x);
+    };
+
+    // SSIM from the four filtered moments.
+    auto ssim_of = [&](const V* m) {
+      const V ux = m[0], uy = m[1];
+      const V ux_uy = hn::Mul(ux, uy);
+      const V ux2_uy2 = hn::MulAdd(ux, ux, hn::Mul(uy, uy));
+      const V vx_vy = hn::Sub(m[2], ux2_uy2);  // sigma_x² + sigma_y²
+      const V vxy = hn::Sub(m[3], ux_uy);
+      const V a1 = hn::MulAdd(two, ux_uy, c1), a2 = hn::MulAdd(two, vxy, c2);
+      const V b1 = hn::Add(ux2_uy2, c1), b2 = hn::Add(vx_vy, c2);
+      return hn::Div(hn::Mul(a1, a2), hn::Mul(b1, b2));
+    };
+    auto add_to_sum = [&](V s, int x, V& sum) {
+      if (whole_strip_summed) {
+        sum = hn::Add(sum, s);
+      } else {
+        const V index = hn::Iota(d, double(x));
+        const auto keep = hn::And(hn::Ge(index, hn::Set(d, double(sum_begin))), hn::Lt(index, hn::Set(d, double(sum_end))));
+        sum = hn::Add(sum, hn::IfThenElseZero(keep, s));
+      }
+    };
+    auto write_map = [&](int y, const double* values) {
+      float* out = b.map + std::size_t(y - b.y0) * w + x0 / C;
+      const int pixels = std::min(strip, row_values - x0) / C;
+      for (int p = 0; p < pixels; ++p) {
+        double value = 0.0;
+        for (int c = 0; c < C; ++c) value += values[p * C + c];
+        out[p] = float(value / C);
       }
     };
 
     for (int v = b.y0 - R; v < b.y0 + R; ++v) horizontal(v);
-    const T* rows[kSsimFields][kSsimTaps];
-    for (int y = b.y0; y < b.y1; ++y) {
+    int y = b.y0;
+    // Two output rows per step: their 12 ring rows are loaded once for both (22 loads before).
+    for (; y + 1 < b.y1; y += 2) {
       horizontal(y + R);
-      for (int k = 0; k < kSsimTaps; ++k) {
-        const int slot = (((y + k - R) % kSsimTaps) + kSsimTaps) % kSsimTaps;
-        for (int f = 0; f < kSsimFields; ++f) rows[f][k] = ring + (std::size_t(f) * kSsimTaps + slot) * strip;
+      horizontal(y + R + 1);
+      const double* rows[kSsimFields][kSsimRingRows];
+      for (int k = 0; k < kSsimRingRows; ++k)
+        for (int f = 0; f < kSsimFields; ++f) rows[f][k] = ring_row(f, y - R + k);
+      V sum0 = hn::Zero(d), sum1 = hn::Zero(d);
+      for (int x = 0; x < strip; x += lanes) {
+        V m0[kSsimFields], m1[kSsimFields];
+        for (int f = 0; f < kSsimFields; ++f) {
+          V r[kSsimRingRows];
+          for (int k = 0; k < kSsimRingRows; ++k) r[k] = hn::Load(d, rows[f][k] + x);
+          V s0 = hn::Mul(weight[R], r[R]), s1 = hn::Mul(weight[R], r[R + 1]);
+          for (int k = 0; k < R; ++k) {
+            s0 = hn::MulAdd(weight[k], hn::Add(r[k], r[kSsimTaps - 1 - k]), s0);
+            s1 = hn::MulAdd(weight[k], hn::Add(r[k + 1], r[kSsimTaps - k]), s1);
+          }
+          m0[f] = s0, m1[f] = s1;
+        }
+        const V q0 = ssim_of(m0), q1 = ssim_of(m1);
+        if (b.map) hn::Store(q0, d, ssim_rows + x), hn::Store(q1, d, ssim_rows + strip + x);
+        if (b.row_sums) add_to_sum(q0, x, sum0), add_to_sum(q1, x, sum1);
       }
-      auto sum = hn::Zero(dd);
+      if (b.row_sums) {
+        b.row_sums[y - b.y0] += hn::GetLane(hn::SumOfLanes(d, sum0));
+        b.row_sums[y + 1 - b.y0] += hn::GetLane(hn::SumOfLanes(d, sum1));
+      }
+      if (b.map) write_map(y, ssim_rows), write_map(y + 1, ssim_rows + strip);
+    }
+    if (y < b.y1) {  // an odd band's last row
+      horizontal(y + R);
+      V sum = hn::Zero(d);
       for (int x = 0; x < strip; x += lanes) {
         V m[kSsimFields];
         for (int f = 0; f < kSsimFields; ++f)
-          m[f] = symmetric_sum(weight, [&](int k) { return hn::Load(d, rows[f][k] + x); });
-        const V ux = m[0], uy = m[1];
-        const V ux_uy = hn::Mul(ux, uy);
-        const V ux2_uy2 = hn::MulAdd(ux, ux, hn::Mul(uy, uy));
-        const V vx_vy = hn::Sub(m[2], ux2_uy2);  // sigma_x² + sigma_y²
-        const V vxy = hn::Sub(m[3], ux_uy);
-        const V a1 = hn::MulAdd(two, ux_uy, c1), a2 = hn::MulAdd(two, vxy, c2);
-        const V b1 = hn::Add(ux2_uy2, c1), b2 = hn::Add(vx_vy, c2);
-        const V s = hn::Div(hn::Mul(a1, a2), hn::Mul(b1, b2));
-        if (b.map) hn::Store(s, d, ssim_row + x);
-        if (b.row_sums) {
-          if (whole_strip_summed) {
-            add_to_double(d, s, sum);
-          } else {
-            const V index = hn::Iota(d, T(x));  // small integers: exact in float too
-            const auto keep = hn::And(hn::Ge(index, hn::Set(d, T(sum_begin))), hn::Lt(index, hn::Set(d, T(sum_end))));
-            add_to_double(d, hn::IfThenElseZero(keep, s), sum);
-          }
-        }
+          m[f] = symmetric_sum(weight, [&](int k) { return hn::Load(d, ring_row(f, y - R + k) + x); });
+        const V q = ssim_of(m);
+        if (b.map) hn::Store(q, d, ssim_rows + x);
+        if (b.row_sums) add_to_sum(q, x, sum);
       }
-      if (b.row_sums) b.row_sums[y - b.y0] += hn::GetLane(hn::SumOfLanes(dd, sum));
-      if (b.map) {
-        float* out = b.map + std::size_t(y - b.y0) * w + x0 / C;
-        const int pixels = std::min(strip, row_values - x0) / C;
-        for (int p = 0; p < pixels; ++p) {
-          double value = 0.0;
-          for (int c = 0; c < C; ++c) value += double(ssim_row[p * C + c]);
-          out[p] = float(value / C);
-        }
-      }
+      if (b.row_sums) b.row_sums[y - b.y0] += hn::GetLane(hn::SumOfLanes(d, sum));
+      if (b.map) write_map(y, ssim_rows);
     }
   }
 }
@@ -233,11 +257,10 @@ void SsimBandT(D d, const SsimBand& b) {
 void SsimBandImpl(const SsimBand& b) {
   if (b.row_sums)
     for (int y = b.y0; y < b.y1; ++y) b.row_sums[y - b.y0] = 0.0;
-  const hn::ScalableTag<double> d;
   switch (b.channels) {
-    case 1: SsimBandT<1>(d, b); break;
-    case 2: SsimBandT<2>(d, b); break;
-    default: SsimBandT<3>(d, b); break;
+    case 1: SsimBandC<1>(b); break;
+    case 2: SsimBandC<2>(b); break;
+    default: SsimBandC<3>(b); break;
   }
 }
 
