@@ -227,16 +227,21 @@ const std::vector<std::uint32_t>& sorted_keys(const std::vector<float>& values) 
 // The FLIP tool's weighted percentile (pooling::getPercentile with bWeighted): walk the sorted
 // values, each weighted by itself, and return the first at which the running sum exceeds
 // share * total. Sums are float, in the tool's order, so the figures match what it prints
-// (a double sum moves the quartiles by ~3e-6 on the shared 512x512 pair).
-float tool_weighted_percentile(const std::vector<std::uint32_t>& sorted, float share, float tool_total) {
+// (a double sum moves the quartiles by ~3e-6 on the shared 512x512 pair). The three quartiles
+// come from one walk: the running sum is the same for all three.
+std::array<float, 3> tool_weighted_quartiles(const std::vector<std::uint32_t>& sorted, float tool_total) {
+  const float limits[3] = {0.25f * tool_total, 0.5f * tool_total, 0.75f * tool_total};
+  std::array<float, 3> found{};  // every error is 0: the tool reports 0 too
+  int next = 0;
   float running = 0.0f;
   for (std::uint32_t key : sorted) {
     float v;
     std::memcpy(&v, &key, sizeof v);
     running += v;
-    if (running > share * tool_total) return v;
+    while (next < 3 && running > limits[next]) found[next++] = v;
+    if (next == 3) break;
   }
-  return 0.0f;  // every error is 0: the tool reports 0 too
+  return found;
 }
 
 }  // namespace
@@ -282,9 +287,10 @@ FlipResult flip(const Image& reference_srgb, const Image& test_srgb, double pixe
   result.min = lo;
   result.max = hi;
   const std::vector<std::uint32_t>& sorted = sorted_keys(errors);
-  result.first_quartile = tool_weighted_percentile(sorted, 0.25f, tool_total);
-  result.weighted_median = tool_weighted_percentile(sorted, 0.5f, tool_total);
-  result.third_quartile = tool_weighted_percentile(sorted, 0.75f, tool_total);
+  const std::array<float, 3> quartiles = tool_weighted_quartiles(sorted, tool_total);
+  result.first_quartile = quartiles[0];
+  result.weighted_median = quartiles[1];
+  result.third_quartile = quartiles[2];
   return result;
 }
 
