@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <mutex>
 #include <numbers>
 #include <utility>
 #include <vector>
@@ -199,26 +200,46 @@ std::vector<std::uint32_t>& reused_buffer(int which) {
   return buffers[which];
 }
 
+// The radix sort's key of an error: its bits, ascending with the value for non-negative floats.
+std::uint32_t sort_key(float value) {
+  const float v = value > 0.0f ? value : 0.0f;  // -0 and (impossible) negatives sort as 0
+  std::uint32_t k;
+  std::memcpy(&k, &v, sizeof v);
+  return k;
+}
+
+// How many keys have each value of each of the sort's three digits (11, 11 and 10 bits).
+using DigitCounts = std::array<std::array<std::uint32_t, 2048>, 3>;
+void count_digits(const float* values, std::size_t count, DigitCounts& counts) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint32_t k = sort_key(values[i]);
+    ++counts[0][k & 2047u], ++counts[1][(k >> 11) & 2047u], ++counts[2][k >> 22];
+  }
+}
+
 // Ascending sort of non-negative floats by their bit patterns (LSD radix, 11+11+10 bits): several
-// times faster than std::sort on a quarter-megapixel error map. Returns the keys.
-const std::vector<std::uint32_t>& sorted_keys(const std::vector<float>& values) {
+// times faster than std::sort on a quarter-megapixel error map. Returns the keys. `counts` are
+// the values' digit counts (count_digits, done by the bands while their rows are in cache);
+// `visit` sees every value in row-major order during the first pass, which has the time for it.
+template <class Visit>
+const std::vector<std::uint32_t>& sorted_keys(const std::vector<float>& values, DigitCounts& counts, Visit&& visit) {
   std::vector<std::uint32_t>& keys = reused_buffer(0);
   std::vector<std::uint32_t>& scratch = reused_buffer(1);
   keys.resize(values.size());
   scratch.resize(values.size());
-  std::array<std::array<std::uint32_t, 2048>, 3> counts{};
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    const float v = values[i] > 0.0f ? values[i] : 0.0f;  // -0 and (impossible) negatives sort as 0
-    std::uint32_t k;
-    std::memcpy(&k, &v, sizeof v);
-    keys[i] = k;
-    ++counts[0][k & 2047u], ++counts[1][(k >> 11) & 2047u], ++counts[2][k >> 22];
-  }
   for (int pass = 0; pass < 3; ++pass) {
     const int shift = 11 * pass;
     std::uint32_t running = 0;
     for (std::uint32_t& c : counts[pass]) running += std::exchange(c, running);
-    for (std::uint32_t k : keys) scratch[counts[pass][(k >> shift) & 2047u]++] = k;
+    if (pass == 0) {
+      for (float value : values) {
+        visit(value);
+        const std::uint32_t k = sort_key(value);
+        scratch[counts[0][k & 2047u]++] = k;
+      }
+    } else {
+      for (std::uint32_t k : keys) scratch[counts[pass][(k >> shift) & 2047u]++] = k;
+    }
     keys.swap(scratch);
   }
   return keys;
@@ -260,6 +281,8 @@ FlipResult flip(const Image& reference_srgb, const Image& test_srgb, double pixe
   FlipResult result;
   result.error_map = Image(w, h, 1);
   const long row_work = long(w) * 2 * 600;  // multiply-adds per row, both images
+  DigitCounts counts{};
+  std::mutex counts_mutex;
   detail::parallel_rows(h, row_work, [&](int y0, int y1) {
     detail::FlipBand band;
     band.reference = reference_srgb.pixels.data();
@@ -271,6 +294,12 @@ FlipResult flip(const Image& reference_srgb, const Image& test_srgb, double pixe
     band.decode_table = srgb_decode_table().data();
     band.error = result.error_map.pixels.data();
     detail::flip_band(band);
+    // The sort's counting pass, on this band's rows while they are in this core's cache.
+    DigitCounts mine{};
+    count_digits(band.error + std::size_t(y0) * w, std::size_t(y1 - y0) * w, mine);
+    const std::lock_guard lock(counts_mutex);
+    for (int digit = 0; digit < 3; ++digit)
+      for (int b = 0; b < 2048; ++b) counts[digit][b] += mine[digit][b];
   });
 
   const std::vector<float>& errors = result.error_map.pixels;
@@ -278,15 +307,14 @@ FlipResult flip(const Image& reference_srgb, const Image& test_srgb, double pixe
   // mean is the number the tool prints, not a more exact one that differs by ~1e-6.
   float tool_total = 0.0f;
   float lo = errors[0], hi = errors[0];
-  for (float e : errors) {
+  const std::vector<std::uint32_t>& sorted = sorted_keys(errors, counts, [&](float e) {
     tool_total += e;
     lo = std::min(lo, e);
     hi = std::max(hi, e);
-  }
+  });
   result.mean = tool_total / float(n);
   result.min = lo;
   result.max = hi;
-  const std::vector<std::uint32_t>& sorted = sorted_keys(errors);
   const std::array<float, 3> quartiles = tool_weighted_quartiles(sorted, tool_total);
   result.first_quartile = quartiles[0];
   result.weighted_median = quartiles[1];
