@@ -39,6 +39,7 @@ struct GradeArgs {
   std::optional<double> fail_under;
   bool csv_bom = false;
   bool stats = false, no_render_cache = false;
+  int workers = 2;  // --workers
   GradescopeVisibility gradescope_visibility = GradescopeVisibility::visible;
 };
 
@@ -151,8 +152,9 @@ void print_stats(const nlohmann::json& result) {
                s.value("wall_ms", 0.0));
   }
   const auto& g = result.value("stats", nlohmann::json::object());
-  fmt::print("stats: {:.0f} ms in all; worker starts: reference {}, submission {}\n", g.value("wall_ms", 0.0),
-             g.value("reference_worker_starts", 0), g.value("submission_worker_starts", 0));
+  fmt::print("stats: {:.0f} ms in all; worker starts: reference {}, submission {} + {} rendering ahead\n",
+             g.value("wall_ms", 0.0), g.value("reference_worker_starts", 0), g.value("submission_worker_starts", 0),
+             g.value("second_submission_worker_starts", 0));
 }
 
 }  // namespace
@@ -196,6 +198,10 @@ void add_grade_verb(CLI::App& app, int& exit_code) {
   cmd->add_flag("-q,--quiet", args->quiet, "no progress on stderr");
   cmd->add_flag("--stats", args->stats,
                 "after the table, per lab: renders made, renders served from the caches, checks not attempted, time");
+  cmd->add_option("--workers", args->workers,
+                  "submission render workers: 2 (default) renders a lab's checks ahead on a second core, 1 one "
+                  "after the other")
+      ->check(CLI::Range(1, 2));
   cmd->add_flag("--no-render-cache", args->no_render_cache,
                 "render every submission view again (default: reuse renders made from the same files and job)");
   cmd->add_option("--hints", args->hints,
@@ -236,6 +242,7 @@ void add_grade_verb(CLI::App& app, int& exit_code) {
     o.check_globs = args->check_globs;
     o.exercise_globs = args->exercise_globs;
     o.render_cache = !args->no_render_cache;
+    o.submission_workers = args->workers;
     o.hints = args->hints;
     if (!args->lang.empty()) o.lang = parse_lang(args->lang);
     auto progress = std::make_shared<ProgressPrinter>();

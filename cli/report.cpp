@@ -188,7 +188,7 @@ int run_report(const ReportArgs& args) {
     }
     if (!args.quiet) fmt::print("report: reused the grade in {} (not graded again)\n", json_file);
   }
-  // Grade `jobs` submissions at a time (each runs its own two render workers), in order of the
+  // Grade `jobs` submissions at a time (each runs its own reference and submission workers), in order of the
   // folders; one that fails to grade is reported and left out, the others still make the report.
   // Page and data folder names: the student's name, made unique when two collide once slugged or
   // case-folded (Zoe and zoe, "x y" and "x-y": one file on a case-insensitive disk) by the
@@ -236,6 +236,8 @@ int run_report(const ReportArgs& args) {
       options.grade.backend = args.backend;
       options.grade.budget_s = args.budget_s;
       options.grade.hints = args.hints;
+      // Submissions graded side by side use the cores already: no worker renders ahead.
+      options.grade.submission_workers = args.jobs > 1 ? 1 : 2;
       options.grade.lang = lang;
       options.data_dir = fs::path(args.out_dir) / "data";
       options.name = names[i];

@@ -31,7 +31,7 @@ set_tests_properties(cli.reference_never_quoted PROPERTIES LABELS cli TIMEOUT 40
 # Exercise objects linked per draw: an unused broken or clashing file costs nothing, a wrong
 # signature is located in the student's file.
 add_cli_cases(cli linking_cases.sh project unused_file_costs_nothing wrong_signature_located hung_file_costs_one_timeout
-              vertex_stage_exercise)
+              vertex_stage_exercise second_worker_same_verdicts)
 
 # Truthful exit codes and unforgeable output: instructor input errors located (exit 2), output
 # paths and option values checked before grading, link loops as verdicts, control bytes escaped.

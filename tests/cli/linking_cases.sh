@@ -61,6 +61,40 @@ assert all(v["status"] != "timeout" for v in checks["whole_program"]["views"]), 
 assert all(v["status"] != "timeout" for v in checks["normal_map"]["views"])
 PY
     ;;
+  second_worker_same_verdicts)
+    # A second worker renders a lab's checks ahead (grade/prefetch.hpp): the grade must be the same
+    # as with one worker, check by check and view by view, with a known mistake, a compile error
+    # and correct files in the submission.
+    mkdir -p "$sub/parallax" && cp "$project"/reference/parallax/*.glsl "$sub/parallax/"
+    cp "$project/labs/parallax/mistakes/green_flipped/normal_map.glsl" "$sub/parallax/normal_map.glsl"
+    cp "$project/labs/parallax/mistakes/steep_fixed_layers/steep_parallax.glsl" "$sub/parallax/steep_parallax.glsl"
+    echo "vec2 broken( {" >> "$sub/parallax/parallax_occlusion.glsl"
+    for w in 0 1 2; do  # 0: the reference's renders are cached first, so both count only the submission's
+      "$shadelab" grade --root "$project" --submission "$sub" --lab parallax --cache "$work/cache" --no-render-cache \
+        --workers $((w > 0 ? w : 1)) --json "$work/g$w.json" > "$work/out$w.txt" 2>&1 || { cat "$work/out$w.txt"; fail "grade with $w workers failed"; }
+    done
+    python3 - "$work/g1.json" "$work/g2.json" <<'PY' || fail "two workers must grade as one does"
+import json, sys
+one, two = (json.load(open(f)) for f in sys.argv[1:])
+assert one["stats"]["second_submission_worker_starts"] == 0, one["stats"]
+assert two["stats"]["second_submission_worker_starts"] == 1, two["stats"]
+def verdicts(d):
+    return [(c["name"], c["status"], c["points"], c["message"], c.get("diagnosis"), c.get("diagnostics"),
+             [(v["name"], v["status"], v.get("message"), v.get("metrics")) for v in c["views"]])
+            for l in d["labs"] for c in l["checks"]]
+a, b = verdicts(one), verdicts(two)
+for x, y in zip(a, b):
+    assert x == y, f"{x}\n!=\n{y}"
+assert len(a) == len(b) and one["score"] == two["score"]
+# The same renders per check; not where a compile error stops the check (the reference renders
+# ahead of it in its own thread, and how many it has begun when the error comes is a race).
+renders = lambda d: [(c["name"], c["stats"]["renders"]) for l in d["labs"] for c in l["checks"] if not c.get("diagnostics")]
+assert renders(one) == renders(two), (renders(one), renders(two))
+statuses = {c[0]: c[1] for c in a}
+assert statuses["normal_map"] == "fail" and statuses["steep_parallax"] == "fail" and statuses["parallax_occlusion"] == "fail", statuses
+assert statuses["parallax_limited"] == "pass", statuses
+PY
+    ;;
   vertex_stage_exercise)
     # caillou's water_displacement.glsl is compiled into the vertex shader (water.vert) and, for
     # the normal, the fragment shader. A fragment-only built-in in it is an error located in the

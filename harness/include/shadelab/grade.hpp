@@ -45,6 +45,7 @@ struct GradeOptions {
   bool sweeps = false;                        // also run the lab's [[sweeps]]
   double budget_s = 0;                        // wall-clock budget of the whole submission; 0 = none
   bool render_cache = true;                   // reuse submission renders made from the same content
+  int submission_workers = 2;                 // 2: a second worker renders ahead (both cores); 1: one (--workers)
   std::vector<std::string> check_globs;       // fnmatch globs on check names (any matches); empty = all
   std::vector<std::string> exercise_globs;
   std::optional<Lang> lang;                   // student-facing text (--lang); unset = each lab's [lab] lang

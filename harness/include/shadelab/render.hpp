@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -116,6 +117,8 @@ private:
   bool awaiting_ready_ = false;
   std::chrono::steady_clock::time_point start_time_;
   nlohmann::json gl_info_ = nlohmann::json::object();
+  // One render at a time: a grade's prefetch thread and its checks share the submission worker.
+  std::recursive_mutex mutex_;
 };
 
 }  // namespace shadelab

@@ -120,6 +120,8 @@ struct GradeStats {
   double wall_ms = 0;
   int reference_worker_starts = 0, submission_worker_starts = 0;
   double reference_worker_start_ms = 0, submission_worker_start_ms = 0;
+  int second_submission_worker_starts = 0;  // the worker that renders ahead beside the first
+  double second_submission_worker_start_ms = 0;
 };
 
 // How a result was made: enough to tell two runs apart, or to redo one.

@@ -1,6 +1,7 @@
 // A check's caches: the submission's renders keyed by their files' contents, the job and the
 // renderer, and whole check results keyed by those renders, the check, the lab and the hints.
 #include "grade/check_run.hpp"
+#include "grade/prefetch.hpp"
 
 #include <fmt/format.h>
 #include <algorithm>
@@ -95,7 +96,16 @@ void CheckRun::store_result(const std::vector<RenderResult>& submissions, const 
 // The submission's render of `job`, from the cache when the same files, job and renderer made
 // it before; an image or a compile error is stored (a timeout or a crash may not repeat).
 RenderResult CheckRun::cached_render(const RenderJob& job) {
-  if (!c_.submission_cache) return timed_render(c_.submission_worker, job, c_.stats);
+  // Made ahead by the prefetch (which was given only what the render cache did not hold), or here.
+  auto render = [&] {
+    if (c_.prefetch)
+      if (std::optional<SubmissionPrefetch::Render> made = c_.prefetch->take(job)) {
+        c_.stats.add(made->stats);
+        return std::move(made->result);
+      }
+    return timed_render(c_.submission_worker, job, c_.stats);
+  };
+  if (!c_.submission_cache) return render();
   const std::string key = submission_key(job), exact_key = submission_key(job, true);
   RenderResult r;
   nlohmann::json failure;
@@ -107,7 +117,7 @@ RenderResult CheckRun::cached_render(const RenderJob& job) {
     for (const auto& d : failure.value("diagnostics", nlohmann::json::array()))
       r.diagnostics.push_back(diagnostic_from_json(d));
   } else {
-    r = timed_render(c_.submission_worker, job, c_.stats);
+    r = render();
     if (r.outcome == RenderOutcome::ok) {
       c_.submission_cache->store(key, r.image);
     } else if (r.outcome == RenderOutcome::compile_error) {
@@ -121,6 +131,25 @@ RenderResult CheckRun::cached_render(const RenderJob& job) {
   hit.submission_cache_hits = 1;
   c_.stats.add(hit);
   return r;
+}
+
+std::vector<RenderJob> CheckRun::renders_needed() {
+  // What run() looks at before it renders, in the same order (calls_a_hung_file asks a worker:
+  // after any hang the prefetch is left out).
+  if (c_.run.budget_exhausted() || !c_.run.hung.empty() || !c_.run.hung_files.empty()) return {};
+  if (untouched_template()) return {};
+  nlohmann::json unused;
+  if (const std::string key = result_key(); !key.empty() && c_.submission_cache->load_failure("check-" + key, unused))
+    return {};
+  std::vector<RenderJob> jobs;
+  for (const ViewInstance& view : views_) {
+    RenderJob job = submission_job(view);
+    if (c_.submission_cache &&
+        (c_.submission_cache->has(submission_key(job)) || c_.submission_cache->has_failure(submission_key(job, true))))
+      continue;
+    jobs.push_back(std::move(job));
+  }
+  return jobs;
 }
 
 // True when every file this check takes from the submission is byte for byte its template.

@@ -388,6 +388,10 @@ CheckResult grade_check(LabContext& c, const CheckSpec& check) {
   return result;
 }
 
+std::vector<RenderJob> renders_needed(LabContext& c, const CheckSpec& check) {
+  return CheckRun(c, check).renders_needed();
+}
+
 CheckResult refused_check(const CheckSpec& check, const std::string& message) {
   CheckResult r;
   r.name = check.name;

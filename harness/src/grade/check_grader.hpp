@@ -30,10 +30,15 @@ struct LabContext {
   // student/<lab>: a check whose every submission file equals its template here is `skip`
   // ("not attempted") without rendering. Empty: never (grading the templates themselves).
   std::filesystem::path template_dir;
+  // The lab's submission renders made ahead by two workers (grade/prefetch.hpp); null = none.
+  class SubmissionPrefetch* prefetch = nullptr;
 };
 
 // The check's verdict, with what it cost in `stats`.
 CheckResult grade_check(LabContext& context, const CheckSpec& check);
+
+// The submission renders grade_check would ask a worker for now (CheckRun::renders_needed).
+std::vector<RenderJob> renders_needed(LabContext& context, const CheckSpec& check);
 
 // A check refused before rendering (no lab folder, a link loop): fail, 0 points, `message`.
 CheckResult refused_check(const CheckSpec& check, const std::string& message);

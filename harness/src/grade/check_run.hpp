@@ -26,6 +26,10 @@ class CheckRun {
 public:
   CheckRun(LabContext& c, const CheckSpec& check);
   CheckResult run();
+  // The submission renders run() would ask a worker for as things stand, in view order: none when
+  // it would render nothing (a hang or the budget so far, an untouched template, a cached result),
+  // and none of the views the render cache holds.
+  std::vector<RenderJob> renders_needed();
 
 private:
   HintLevel hint_level() const;

@@ -125,6 +125,7 @@ GradeResult grade_submission(const GradeOptions& options) {
   // Two workers: the trusted reference and the submission, so a student's timeout never costs
   // the reference's compiled programs and textures.
   RenderWorker submission_worker(wo);
+  RenderWorker second_submission_worker(wo);  // renders ahead on the second core (grade/prefetch.hpp)
   wo.timeout_s = std::max(60.0, options.render_timeout_s);  // the reference is trusted: a slow machine is no verdict
   wo.memory_mb = std::max(WorkerOptions{}.memory_mb, options.worker_memory_mb);  // nor a student's memory limit
   wo.role = "reference";
@@ -146,13 +147,19 @@ GradeResult grade_submission(const GradeOptions& options) {
     if (!lab_selected[i]) continue;
     const Lab& lab = labs_to_grade[i];
     info.labs.push_back(lab.name);
-    LabResult l = grading::grade_lab(options, lab, root, cache_dir, reference_worker, submission_worker, run);
+    LabResult l = grading::grade_lab(options, lab, root, cache_dir, reference_worker, submission_worker, run,
+                                     options.submission_workers >= 2 ? &second_submission_worker : nullptr);
     result.score += l.score;
     result.max_score += l.max_score;
     result.labs.push_back(std::move(l));
   }
-  result.stats = {std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), reference_worker.starts(),
-                  submission_worker.starts(), reference_worker.start_ms(), submission_worker.start_ms()};
+  result.stats = {std::chrono::duration<double, std::milli>(Clock::now() - t0).count(),
+                  reference_worker.starts(),
+                  submission_worker.starts(),
+                  reference_worker.start_ms(),
+                  submission_worker.start_ms(),
+                  second_submission_worker.starts(),
+                  second_submission_worker.start_ms()};
   nlohmann::json gl = gl_info_without_starting(submission_worker, reference_worker);
   info.shadelab_version = SHADELAB_VERSION;
   info.backend = gl.value("backend", options.backend);

@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "shadelab/util.hpp"
 
 #include "grade/check_grader.hpp"
+#include "grade/prefetch.hpp"
 
 namespace shadelab::grading {
 namespace fs = std::filesystem;
@@ -44,7 +46,8 @@ bool selected(const GradeOptions& o, const CheckSpec& check) {
 }
 
 LabResult grade_lab(const GradeOptions& options, const Lab& lab, const fs::path& root, const fs::path& cache_dir,
-                    RenderWorker& reference_worker, RenderWorker& submission_worker, SubmissionRun& run) {
+                    RenderWorker& reference_worker, RenderWorker& submission_worker, SubmissionRun& run,
+                    RenderWorker* second_submission_worker) {
   const auto t_lab = Clock::now();
   const fs::path reference_dir = fs::weakly_canonical(root / "reference" / lab.name);
   // Not canonical: a lab folder that is a symlink (to reference/, say) must stay what it
@@ -111,6 +114,20 @@ LabResult grade_lab(const GradeOptions& options, const Lab& lab, const fs::path&
   if (have_folder && sub_end != real_sub.end())
     refusal =
         fmt::format("'{}' is a link to {}: submit the files themselves", submission_dir.string(), real_lab.string());
+  // Both cores: what the checks will render, made ahead by two workers (grade/prefetch.hpp), when
+  // it spans two checks at least (one check's views share one program: a second worker would
+  // compile it again).
+  std::unique_ptr<SubmissionPrefetch> prefetch;
+  if (second_submission_worker && refusal.empty()) {
+    std::vector<std::vector<RenderJob>> planned;
+    for (const CheckSpec& check : lab.checks)
+      if (selected(options, check) && link_loop(lab, submission_dir, check).empty())
+        planned.push_back(renders_needed(context, check));
+    if (std::count_if(planned.begin(), planned.end(), [](auto& jobs) { return !jobs.empty(); }) >= 2) {
+      prefetch = std::make_unique<SubmissionPrefetch>(std::move(planned), submission_worker, *second_submission_worker);
+      context.prefetch = prefetch.get();
+    }
+  }
   for (const CheckSpec& check : lab.checks) {
     if (!selected(options, check)) continue;
     run.report(lab.name, check.name, false);
@@ -125,6 +142,8 @@ LabResult grade_lab(const GradeOptions& options, const Lab& lab, const fs::path&
     for (auto& s : lab.showcases) out.showcases.push_back(run_showcase(reference, s, options.image_dir));
   if (options.sweeps)
     for (auto& s : lab.sweeps) out.sweeps.push_back(run_sweep(reference, s));
+  prefetch.reset();  // its workers idle before the lab's totals are taken
+  context.prefetch = nullptr;
   out.stats = stats.snapshot();
   out.stats.wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - t_lab).count();
   return out;

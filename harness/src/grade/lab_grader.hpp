@@ -13,6 +13,7 @@ bool selected(const GradeOptions& options, const CheckSpec& check);
 
 LabResult grade_lab(const GradeOptions& options, const Lab& lab, const std::filesystem::path& root,
                     const std::filesystem::path& cache_dir, RenderWorker& reference_worker,
-                    RenderWorker& submission_worker, SubmissionRun& run);
+                    RenderWorker& submission_worker, SubmissionRun& run,
+                    RenderWorker* second_submission_worker = nullptr);
 
 }  // namespace shadelab::grading

@@ -305,7 +305,9 @@ void to_json(json& j, const GradeResult& v) {
          {"reference_worker_starts", v.stats.reference_worker_starts},
          {"submission_worker_starts", v.stats.submission_worker_starts},
          {"reference_worker_start_ms", v.stats.reference_worker_start_ms},
-         {"submission_worker_start_ms", v.stats.submission_worker_start_ms}}},
+         {"submission_worker_start_ms", v.stats.submission_worker_start_ms},
+         {"second_submission_worker_starts", v.stats.second_submission_worker_starts},
+         {"second_submission_worker_start_ms", v.stats.second_submission_worker_start_ms}}},
        {"run",
         {{"shadelab_version", r.shadelab_version},
          {"backend", r.backend},
@@ -351,6 +353,8 @@ void from_json(const json& j, GradeResult& v) {
     get(*it, "submission_worker_starts", v.stats.submission_worker_starts, false);
     get(*it, "reference_worker_start_ms", v.stats.reference_worker_start_ms, false);
     get(*it, "submission_worker_start_ms", v.stats.submission_worker_start_ms, false);
+    get(*it, "second_submission_worker_starts", v.stats.second_submission_worker_starts, false);
+    get(*it, "second_submission_worker_start_ms", v.stats.second_submission_worker_start_ms, false);
   }
   if (auto it = j.find("run"); it != j.end() && it->is_object()) {
     RunInfo& r = v.run;

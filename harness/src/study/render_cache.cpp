@@ -61,6 +61,16 @@ std::string RenderCache::key(const std::string& fp, const std::string& job) cons
   return fmt::format("{:016x}{:016x}", fnv1a(fp + job), fnv1a(job + fp, 0x84222325cbf29ce4ull));
 }
 
+bool RenderCache::has(const std::string& key) const {
+  std::error_code ec;
+  return std::filesystem::exists(dir_ / (key + ".bin"), ec);
+}
+
+bool RenderCache::has_failure(const std::string& key) const {
+  std::error_code ec;
+  return std::filesystem::exists(dir_ / (key + ".json"), ec);
+}
+
 bool RenderCache::load(const std::string& key, Image& image) const {
   std::ifstream in(dir_ / (key + ".bin"), std::ios::binary);
   if (!in) return false;

@@ -19,6 +19,9 @@ public:
   std::string key(const std::string& fingerprint, const std::string& job) const;
   // True and fills `image` when the key is cached and intact.
   bool load(const std::string& key, Image& image) const;
+  // Whether load / load_failure may find the key (the file exists; not read).
+  bool has(const std::string& key) const;
+  bool has_failure(const std::string& key) const;
   // Stores atomically (temp file + rename); a failure to write only costs a later re-render.
   void store(const std::string& key, const Image& image) const;
   // A render that gave no image but is the same every time (a compile error): its result as

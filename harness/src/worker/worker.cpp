@@ -164,6 +164,7 @@ void RenderWorker::start() {
 }
 
 void RenderWorker::prestart() {
+  std::lock_guard lock(mutex_);
   if (pid_ < 0) start();
 }
 
@@ -210,6 +211,7 @@ fs::path RenderWorker::gl_record_path() const {
 }
 
 nlohmann::json RenderWorker::gl_info_for_keys() {
+  std::lock_guard lock(mutex_);
   if (!gl_info_.empty()) return gl_info_;
   std::ifstream in(gl_record_path());
   std::ostringstream text;
@@ -220,6 +222,7 @@ nlohmann::json RenderWorker::gl_info_for_keys() {
 }
 
 nlohmann::json RenderWorker::gl_info() {
+  std::lock_guard lock(mutex_);
   if (!gl_info_.empty()) return gl_info_;  // the same for every start of this binary
   try {
     if (pid_ < 0) start();
@@ -241,6 +244,7 @@ void RenderWorker::stop() {
 }
 
 RenderResult RenderWorker::render(const RenderJob& job) {
+  std::lock_guard lock(mutex_);
   // A worker killed between renders (OOM killer) shows up as a failed write: restart once.
   signal(SIGPIPE, SIG_IGN);
   RenderResult result;
