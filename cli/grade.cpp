@@ -39,7 +39,7 @@ struct GradeArgs {
   std::optional<double> fail_under;
   bool csv_bom = false;
   bool stats = false, no_render_cache = false;
-  int workers = 2;  // --workers
+  int workers = 0;  // --workers; 0 = auto
   GradescopeVisibility gradescope_visibility = GradescopeVisibility::visible;
 };
 
@@ -199,9 +199,9 @@ void add_grade_verb(CLI::App& app, int& exit_code) {
   cmd->add_flag("--stats", args->stats,
                 "after the table, per lab: renders made, renders served from the caches, checks not attempted, time");
   cmd->add_option("--workers", args->workers,
-                  "submission render workers: 2 (default) renders a lab's checks ahead on a second core, 1 one "
-                  "after the other")
-      ->check(CLI::Range(1, 2));
+                  "submission render workers: 2 renders a lab's checks ahead on a second core, 1 one after the "
+                  "other; 0 (default) = 2 when a core is idle (load average under cores - 0.5), else 1")
+      ->check(CLI::Range(0, 2));
   cmd->add_flag("--no-render-cache", args->no_render_cache,
                 "render every submission view again (default: reuse renders made from the same files and job)");
   cmd->add_option("--hints", args->hints,

@@ -237,7 +237,7 @@ int run_report(const ReportArgs& args) {
       options.grade.budget_s = args.budget_s;
       options.grade.hints = args.hints;
       // Submissions graded side by side use the cores already: no worker renders ahead.
-      options.grade.submission_workers = args.jobs > 1 ? 1 : 2;
+      options.grade.submission_workers = args.jobs > 1 ? 1 : 0;
       options.grade.lang = lang;
       options.data_dir = fs::path(args.out_dir) / "data";
       options.name = names[i];

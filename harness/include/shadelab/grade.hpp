@@ -45,7 +45,7 @@ struct GradeOptions {
   bool sweeps = false;                        // also run the lab's [[sweeps]]
   double budget_s = 0;                        // wall-clock budget of the whole submission; 0 = none
   bool render_cache = true;                   // reuse submission renders made from the same content
-  int submission_workers = 2;                 // 2: a second worker renders ahead (both cores); 1: one (--workers)
+  int submission_workers = 0;                 // --workers: 2 = a second worker renders ahead, 1 = one, 0 = auto
   std::vector<std::string> check_globs;       // fnmatch globs on check names (any matches); empty = all
   std::vector<std::string> exercise_globs;
   std::optional<Lang> lang;                   // student-facing text (--lang); unset = each lab's [lab] lang
@@ -57,6 +57,12 @@ struct GradeOptions {
 // on this machine (it grows with llvmpipe's thread count): kWorkerMemoryBaseMb + per thread.
 inline constexpr std::size_t kWorkerMemoryBaseMb = 1024, kWorkerMemoryPerThreadMb = 80;
 std::size_t worker_memory_floor_mb();
+
+// The submission workers a grade with `submission_workers` = 0 (auto) uses: 2 when a core is idle
+// (the 1-minute load average under cores - 0.5), else 1: on a busy machine the second worker only
+// adds its start-up (measured: a one-exercise re-grade 1.29 s with one, 1.50 s with two at load 2.5
+// on 2 cores).
+int auto_submission_workers();
 
 // Runs every check of the selected labs; never throws for a student's mistake (those are
 // verdicts); throws InputError for bad input (lab.toml, paths) and InternalError for harness bugs.

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <thread>
@@ -43,6 +44,13 @@ static nlohmann::json gl_info_without_starting(RenderWorker& submission, RenderW
   if (submission.starts() > 0) return submission.gl_info();
   if (reference.starts() > 0) return reference.gl_info();
   return submission.gl_info_for_keys();
+}
+
+int auto_submission_workers() {
+  double load[1] = {0.0};
+  const unsigned cores = std::thread::hardware_concurrency();
+  if (cores < 2 || ::getloadavg(load, 1) != 1) return 1;
+  return load[0] < double(cores) - 0.5 ? 2 : 1;
 }
 
 GradeResult grade_submission(const GradeOptions& options) {
@@ -126,6 +134,7 @@ GradeResult grade_submission(const GradeOptions& options) {
   // the reference's compiled programs and textures.
   RenderWorker submission_worker(wo);
   RenderWorker second_submission_worker(wo);  // renders ahead on the second core (grade/prefetch.hpp)
+  const int workers = options.submission_workers > 0 ? options.submission_workers : auto_submission_workers();
   wo.timeout_s = std::max(60.0, options.render_timeout_s);  // the reference is trusted: a slow machine is no verdict
   wo.memory_mb = std::max(WorkerOptions{}.memory_mb, options.worker_memory_mb);  // nor a student's memory limit
   wo.role = "reference";
@@ -148,7 +157,7 @@ GradeResult grade_submission(const GradeOptions& options) {
     const Lab& lab = labs_to_grade[i];
     info.labs.push_back(lab.name);
     LabResult l = grading::grade_lab(options, lab, root, cache_dir, reference_worker, submission_worker, run,
-                                     options.submission_workers >= 2 ? &second_submission_worker : nullptr);
+                                     workers >= 2 ? &second_submission_worker : nullptr);
     result.score += l.score;
     result.max_score += l.max_score;
     result.labs.push_back(std::move(l));
