@@ -45,9 +45,11 @@ case $case in
     # `timeout` without rendering; a whole-program check that does not call it is graded.
     mkdir -p "$sub/parallax" && cp "$project"/student/parallax/*.glsl "$sub/parallax/"
     cp "$project/tests/fixtures/parallax_endless_loop.glsl" "$sub/parallax/parallax.glsl"
+    # With one worker and with a second rendering ahead (whose prefetch stops at the timeout).
+    for w in 1 2; do
     "$shadelab" grade --root "$project" --submission "$sub" --lab parallax --cache "$work/cache" --timeout 2 --lang en \
-      --json "$work/g.json" > "$work/out.txt" 2>&1 || { cat "$work/out.txt"; fail "grade failed"; }
-    python3 - "$work/g.json" <<'PY' || { cat "$work/out.txt"; fail "a hung file must cost one timeout, and only where it is called"; }
+      --workers $w --no-render-cache --json "$work/g.json" > "$work/out.txt" 2>&1 || { cat "$work/out.txt"; fail "grade failed"; }
+    python3 - "$work/g.json" <<'PY' || { cat "$work/out.txt"; fail "a hung file must cost one timeout, and only where it is called ($w workers)"; }
 import json, sys
 d = json.load(open(sys.argv[1]))
 checks = {c["name"]: c for l in d["labs"] for c in l["checks"]}
@@ -60,6 +62,7 @@ for name in ("parallax_probe", "whole_program_original"):
 assert all(v["status"] != "timeout" for v in checks["whole_program"]["views"]), "whole_program does not call parallax_uv"
 assert all(v["status"] != "timeout" for v in checks["normal_map"]["views"])
 PY
+    done
     ;;
   second_worker_same_verdicts)
     # A second worker renders a lab's checks ahead (grade/prefetch.hpp): the grade must be the same

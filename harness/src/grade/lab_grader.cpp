@@ -124,7 +124,8 @@ LabResult grade_lab(const GradeOptions& options, const Lab& lab, const fs::path&
       if (selected(options, check) && link_loop(lab, submission_dir, check).empty())
         planned.push_back(renders_needed(context, check));
     if (std::count_if(planned.begin(), planned.end(), [](auto& jobs) { return !jobs.empty(); }) >= 2) {
-      prefetch = std::make_unique<SubmissionPrefetch>(std::move(planned), submission_worker, *second_submission_worker);
+      prefetch = std::make_unique<SubmissionPrefetch>(std::move(planned), submission_worker, *second_submission_worker,
+                                                      [&run] { return run.budget_exhausted(); });
       context.prefetch = prefetch.get();
     }
   }

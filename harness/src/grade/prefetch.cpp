@@ -9,8 +9,8 @@ std::string key_of(const RenderJob& job) { return job.to_json().dump(); }
 }  // namespace
 
 SubmissionPrefetch::SubmissionPrefetch(std::vector<std::vector<RenderJob>> checks, RenderWorker& front,
-                                       RenderWorker& back)
-    : checks_(std::move(checks)) {
+                                       RenderWorker& back, std::function<bool()> out_of_time)
+    : checks_(std::move(checks)), out_of_time_(std::move(out_of_time)) {
   keys_.resize(checks_.size());
   for (std::size_t c = 0; c < checks_.size(); ++c) {
     std::vector<RenderJob> unique;
@@ -54,6 +54,7 @@ void SubmissionPrefetch::work(RenderWorker& worker, bool from_back) {
       pending_.pop_front();
     }
     for (std::size_t i = 0; i < checks_[check].size(); ++i) {
+      if (!stopped_ && out_of_time_ && out_of_time_()) stopped_ = true;
       if (stopped_) {
         drop_rest(check, i);
         break;

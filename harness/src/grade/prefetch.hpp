@@ -7,6 +7,7 @@
 #pragma once
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -27,7 +28,9 @@ public:
   // once. A check stops at its first compile error (every view has it); a timeout or a crash
   // stops the whole prefetch (what is left renders as it would without one: a hung program must
   // cost one timeout, not one per worker).
-  SubmissionPrefetch(std::vector<std::vector<RenderJob>> checks, RenderWorker& front, RenderWorker& back);
+  // `out_of_time` (the submission's budget) is asked before each render.
+  SubmissionPrefetch(std::vector<std::vector<RenderJob>> checks, RenderWorker& front, RenderWorker& back,
+                     std::function<bool()> out_of_time);
   ~SubmissionPrefetch();
   SubmissionPrefetch(const SubmissionPrefetch&) = delete;
   SubmissionPrefetch& operator=(const SubmissionPrefetch&) = delete;
@@ -56,6 +59,7 @@ private:
   std::deque<std::size_t> pending_;  // checks no worker has started
   std::map<std::string, Entry> entries_;
   bool stopped_ = false;
+  std::function<bool()> out_of_time_;
   std::thread front_, back_;
 };
 
