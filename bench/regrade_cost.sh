@@ -5,9 +5,10 @@
 # never called), and with --no-render-cache for comparison. Prints medians of wall and CPU (the
 # process and its workers) and the load average; asserts nothing. Run it as `nice -n -20 ...` on
 # a shared machine to stand ahead of other jobs.
-# Usage: bench/regrade_cost.sh [SHADELAB] [RUNS]   (from the repository root)
+# Usage: bench/regrade_cost.sh [SHADELAB] [RUNS] [WORKERS]   (from the repository root; WORKERS:
+# grade --workers, 0 = auto, the default)
 set -uo pipefail
-shadelab=${1:-build/harness/shadelab} runs=${2:-5}
+shadelab=${1:-build/harness/shadelab} runs=${2:-5} workers=${3:-0}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cp -r reference "$work/sub"
@@ -17,7 +18,7 @@ tag=$(date +%s%N)
 seconds() { # seconds [GRADE OPTIONS...]: wall time of one grade of the whole submission, in s (CPU in $work/cpu)
   local start end
   start=$(date +%s.%N)
-  /usr/bin/time -f "%U %S" -o "$work/cpu" "$shadelab" grade --submission "$work/sub" --cache "$work/cache" --json "$work/out.json" --quiet "$@" >/dev/null 2>&1 </dev/null
+  /usr/bin/time -f "%U %S" -o "$work/cpu" "$shadelab" grade --submission "$work/sub" --cache "$work/cache" --json "$work/out.json" --quiet --workers "$workers" "$@" >/dev/null 2>&1 </dev/null
   end=$(date +%s.%N)
   python3 -c "print(f'{$end - $start:.3f}')"
 }
@@ -44,6 +45,7 @@ for ((i = 0; i < runs; ++i)); do
 done
 read -r coded_renders coded_hits <<<"$(renders)"
 for ((i = 0; i < 2; ++i)); do uncached+=("$(seconds --no-render-cache)"); done
+echo "workers: $workers (0 = auto: two when a core is idle)"
 echo "machine: $(nproc) cores, $(python3 -c "import json; print(json.load(open('$work/out.json'))['run']['gl_renderer'])"); load average $load_start at the start, $(cut -d' ' -f1 /proc/loadavg) at the end"
 echo "cold grade (reference renders cached after the first):  ${cold} s, ${cold_renders} renders"
 echo "unchanged re-grade, median of $runs:                     $(median "${unchanged[@]}") s wall, $(median "${unchanged_cpu[@]}") s CPU, ${unchanged_renders} renders, ${unchanged_hits} from the cache"
