@@ -26,10 +26,10 @@ struct LabContext {
   // Submission renders cached by content: null = none. The fingerprint is what every render of
   // this lab depends on besides its own files and job (lab, reference, textures, helpers, renderer).
   RenderCache* submission_cache = nullptr;
-  std::string submission_fingerprint;
+  std::string submission_fingerprint{};
   // student/<lab>: a check whose every submission file equals its template here is `skip`
   // ("not attempted") without rendering. Empty: never (grading the templates themselves).
-  std::filesystem::path template_dir;
+  std::filesystem::path template_dir{};
   // The lab's submission renders made ahead by two workers (grade/prefetch.hpp); null = none.
   class SubmissionPrefetch* prefetch = nullptr;
 };
