@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <thread>
 
@@ -26,6 +27,7 @@
 #include "shadelab/viewer.hpp"
 #include "viewer/config.hpp"
 #include "viewer/display.hpp"
+#include "viewer/panel_cache.hpp"
 #include "viewer/platform_glfw.hpp"
 #include "viewer/script.hpp"
 #include "viewer/state.hpp"
@@ -93,6 +95,7 @@ Viewer::Viewer(const ViewerOptions& o) : o_(o) {
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini in the student's folder
     ImGui_ImplGlfw_InitForOpenGL(platform_->window(), true);  // chains the callbacks above
     ImGui_ImplOpenGL3_Init("#version 330");
+    panel_cache_ = std::make_unique<PanelCache>();
     panel_ = true;
   }
   times_ = snapshot_times(submission_dir_);
@@ -101,6 +104,7 @@ Viewer::Viewer(const ViewerOptions& o) : o_(o) {
 
 Viewer::~Viewer() {
   if (panel_) {
+    panel_cache_.reset();
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
@@ -228,7 +232,12 @@ void Viewer::draw_panel(double frame_ms) {
       tr(lang, ref ? Msg::viewer_showing_reference : Msg::viewer_showing_submission, state_->show_difference ? " / FLIP" : "")
           .c_str());
   if (state_->show_difference && flip_mean_ >= 0) ImGui::TextUnformatted(tr(lang, Msg::viewer_flip_mean, flip_mean_).c_str());
-  ImGui::TextUnformatted(tr(lang, Msg::viewer_frame_ms, frame_ms, last_draw_ms_).c_str());
+  // The times change every frame: shown four times a second, so that they can be read and the
+  // panel is not drawn again every frame (PanelCache).
+  if (auto now = Clock::now(); now - times_shown_at_ > std::chrono::milliseconds(250)) {
+    shown_frame_ms_ = frame_ms, shown_draw_ms_ = last_draw_ms_, times_shown_at_ = now;
+  }
+  ImGui::TextUnformatted(tr(lang, Msg::viewer_frame_ms, shown_frame_ms_, shown_draw_ms_).c_str());
   ImGui::Separator();
   for (const ExerciseSource& s : sources_)
     ImGui::TextColored(s.from_submission ? ImVec4(0.6f, 1, 0.6f, 1) : ImVec4(1, 0.85f, 0.5f, 1), "%s: %s", s.file.c_str(),
@@ -255,11 +264,10 @@ void Viewer::draw_panel(double frame_ms) {
   if (help_) ImGui::TextWrapped("%s", tr(lang, Msg::viewer_help_line).c_str());
   ImGui::End();
   ImGui::Render();
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   int fw = 0, fh = 0;
   glfwGetFramebufferSize(platform_->window(), &fw, &fh);
-  glViewport(0, 0, fw, fh);
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  const int x = ww > 0 ? int(std::lround(double(w) * fw / ww)) : w;  // window -> framebuffer pixels
+  panel_cache_->show(ImGui::GetDrawData(), fw, fh, x, 0, fw - x, fh);
 }
 
 int Viewer::run() {

@@ -15,6 +15,7 @@
 #include "shadelab/viewer.hpp"
 #include "viewer/config.hpp"
 #include "viewer/display.hpp"
+#include "viewer/panel_cache.hpp"
 #include "viewer/platform_glfw.hpp"
 #include "viewer/script.hpp"
 #include "viewer/state.hpp"
@@ -57,11 +58,13 @@ private:
   std::unique_ptr<GlfwPlatform> platform_;
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<Display> display_;
+  std::unique_ptr<PanelCache> panel_cache_;
   bool panel_ = false, dirty_ = true, have_last_good_ = false, help_ = false;
   double mouse_x_ = 0, mouse_y_ = 0;
   std::map<std::string, std::filesystem::file_time_type> times_;
   std::string error_text_, shown_key_, heat_key_;
-  double flip_mean_ = -1, last_draw_ms_ = 0;
+  double flip_mean_ = -1, last_draw_ms_ = 0, shown_frame_ms_ = 0, shown_draw_ms_ = 0;
+  std::chrono::steady_clock::time_point times_shown_at_{};
   std::vector<ScriptCommand> script_;
   std::size_t script_pos_ = 0;
   int frames_left_ = 0;

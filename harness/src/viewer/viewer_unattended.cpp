@@ -4,6 +4,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <fmt/format.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -65,15 +66,27 @@ bool Viewer::step_script(int& exit_code) {
   return false;
 }
 
-// Frames per second of each technique key (and the start state): every frame redrawn.
+namespace {
+// CPU seconds (user + system) of the whole process (every llvmpipe thread) or of this thread.
+double cpu_seconds(int who) {
+  rusage u{};
+  getrusage(who, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+}  // namespace
+
+// Frames per second of each technique key (and the start state): every frame redrawn. Beside
+// it the CPU time per frame, which depends less on the machine's load: all threads (the main
+// thread's vertex work and binning, llvmpipe's rasterizer threads' fragment shading) and the
+// main thread alone.
 int Viewer::bench() {
   struct Row {
     std::string key, label;
-    std::vector<double> fps;
+    std::vector<double> fps, cpu_ms, main_ms;
   };
-  std::vector<Row> rows = {{"-", "start state", {}}};
+  std::vector<Row> rows = {{"-", "start state", {}, {}, {}}};
   for (const KeyBinding& k : state_->config().keys)
-    if (!k.defines.empty() || !k.variants.empty()) rows.push_back({k.key, k.label, {}});
+    if (!k.defines.empty() || !k.variants.empty()) rows.push_back({k.key, k.label, {}, {}, {}});
   ViewerState start = *state_;
   for (int run = 0; run < 3; ++run)
     for (Row& row : rows) {
@@ -83,6 +96,7 @@ int Viewer::bench() {
       draw_frame();  // compiles the program outside the timing
       glfwSwapBuffers(platform_->window());
       auto t0 = Clock::now();
+      double cpu0 = cpu_seconds(RUSAGE_SELF), main0 = cpu_seconds(RUSAGE_THREAD);
       for (int f = 0; f < o_.bench_frames; ++f) {
         glfwPollEvents();
         shown_key_.clear();
@@ -92,13 +106,15 @@ int Viewer::bench() {
       }
       glFinish();
       row.fps.push_back(o_.bench_frames / std::chrono::duration<double>(Clock::now() - t0).count());
+      row.cpu_ms.push_back(1000.0 * (cpu_seconds(RUSAGE_SELF) - cpu0) / o_.bench_frames);
+      row.main_ms.push_back(1000.0 * (cpu_seconds(RUSAGE_THREAD) - main0) / o_.bench_frames);
     }
   const auto [w, h] = state_->config().size;
   fmt::print("{} at {}x{} on {} ({} frames, median of 3 runs)\n", o_.lab, w, h, platform_->gl_renderer(), o_.bench_frames);
-  fmt::print("| key | technique | frames per second |\n|---|---|---|\n");
+  fmt::print("| key | technique | frames per second | CPU ms per frame | of which main thread |\n|---|---|---|---|---|\n");
   for (Row& row : rows) {
-    std::sort(row.fps.begin(), row.fps.end());
-    fmt::print("| {} | {} | {:.1f} |\n", row.key, row.label, row.fps[1]);
+    for (auto* v : {&row.fps, &row.cpu_ms, &row.main_ms}) std::sort(v->begin(), v->end());
+    fmt::print("| {} | {} | {:.1f} | {:.1f} | {:.1f} |\n", row.key, row.label, row.fps[1], row.cpu_ms[1], row.main_ms[1]);
   }
   return 0;
 }
