@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Frames per second of `shadelab view` per technique key, at 512x512, under an Xvfb of its own
-# (llvmpipe through GLX): every frame redrawn, panel included, median of 3 runs. Prints a table;
-# asserts nothing (README "The viewer" quotes it).
+# (llvmpipe through GLX): every frame redrawn, panel included, median of 3 runs. Prints a table:
+# frames per second, and CPU ms per frame (all threads: llvmpipe's rasterizer threads shade the
+# fragments; the main thread's share: vertex work and binning), which depends less on the load
+# than the frame rate does. Asserts nothing (README "The viewer" quotes it).
 # Usage: bench/viewer_fps.sh [SHADELAB] [FRAMES] [LAB...]   (from the repository root)
 set -uo pipefail
 shadelab=${1:-build/harness/shadelab} frames=${2:-60}
