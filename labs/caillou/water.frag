@@ -43,9 +43,10 @@ uniform float caustic_fps;
 void main()
 {
 #if WATER_OFF
+    // Nothing else: llvmpipe runs a shader to its end even past a discard (masked), so the water's
+    // normal and colour would still cost their full price for fragments thrown away.
     discard;
-#endif
-#if TECHNIQUE >= 4 && WATER_FACETS
+#elif TECHNIQUE >= 4 && WATER_FACETS
     vec3 normal = normalize(cross(dFdx(v_pos_world), dFdy(v_pos_world)));
     normal = normal.y < 0.0 ? -normal : normal;   // facing +y whichever way the screen axes turn
 #elif TECHNIQUE >= 4
@@ -59,7 +60,9 @@ void main()
                                  1.0,
                                  0.04 * sin(6.0 * p.y - 2.0 * p.x + 2.0 * phase)));
 #endif
+#if !WATER_OFF
     vec3 view_dir = normalize(u_eye_world - v_pos_world);
     vec3 light_dir = normalize(u_light_world - v_pos_world);
     frag_color = water_color(normal, view_dir, light_dir, u_light_color);
+#endif
 }
