@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <mutex>
 #include <numbers>
 #include <utility>
 #include <vector>
@@ -199,26 +200,46 @@ std::vector<std::uint32_t>& reused_buffer(int which) {
   return buffers[which];
 }
 
+// The radix sort's key of an error: its bits, ascending with the value for non-negative floats.
+std::uint32_t sort_key(float value) {
+  const float v = value > 0.0f ? value : 0.0f;  // -0 and (impossible) negatives sort as 0
+  std::uint32_t k;
+  std::memcpy(&k, &v, sizeof v);
+  return k;
+}
+
+// How many keys have each value of each of the sort's three digits (11, 11 and 10 bits).
+using DigitCounts = std::array<std::array<std::uint32_t, 2048>, 3>;
+void count_digits(const float* values, std::size_t count, DigitCounts& counts) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint32_t k = sort_key(values[i]);
+    ++counts[0][k & 2047u], ++counts[1][(k >> 11) & 2047u], ++counts[2][k >> 22];
+  }
+}
+
 // Ascending sort of non-negative floats by their bit patterns (LSD radix, 11+11+10 bits): several
-// times faster than std::sort on a quarter-megapixel error map. Returns the keys.
-const std::vector<std::uint32_t>& sorted_keys(const std::vector<float>& values) {
+// times faster than std::sort on a quarter-megapixel error map. Returns the keys. `counts` are
+// the values' digit counts (count_digits, done by the bands while their rows are in cache);
+// `visit` sees every value in row-major order during the first pass, which has the time for it.
+template <class Visit>
+const std::vector<std::uint32_t>& sorted_keys(const std::vector<float>& values, DigitCounts& counts, Visit&& visit) {
   std::vector<std::uint32_t>& keys = reused_buffer(0);
   std::vector<std::uint32_t>& scratch = reused_buffer(1);
   keys.resize(values.size());
   scratch.resize(values.size());
-  std::array<std::array<std::uint32_t, 2048>, 3> counts{};
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    const float v = values[i] > 0.0f ? values[i] : 0.0f;  // -0 and (impossible) negatives sort as 0
-    std::uint32_t k;
-    std::memcpy(&k, &v, sizeof v);
-    keys[i] = k;
-    ++counts[0][k & 2047u], ++counts[1][(k >> 11) & 2047u], ++counts[2][k >> 22];
-  }
   for (int pass = 0; pass < 3; ++pass) {
     const int shift = 11 * pass;
     std::uint32_t running = 0;
     for (std::uint32_t& c : counts[pass]) running += std::exchange(c, running);
-    for (std::uint32_t k : keys) scratch[counts[pass][(k >> shift) & 2047u]++] = k;
+    if (pass == 0) {
+      for (float value : values) {
+        visit(value);
+        const std::uint32_t k = sort_key(value);
+        scratch[counts[0][k & 2047u]++] = k;
+      }
+    } else {
+      for (std::uint32_t k : keys) scratch[counts[pass][(k >> shift) & 2047u]++] = k;
+    }
     keys.swap(scratch);
   }
   return keys;
@@ -227,16 +248,21 @@ const std::vector<std::uint32_t>& sorted_keys(const std::vector<float>& values) 
 // The FLIP tool's weighted percentile (pooling::getPercentile with bWeighted): walk the sorted
 // values, each weighted by itself, and return the first at which the running sum exceeds
 // share * total. Sums are float, in the tool's order, so the figures match what it prints
-// (a double sum moves the quartiles by ~3e-6 on the shared 512x512 pair).
-float tool_weighted_percentile(const std::vector<std::uint32_t>& sorted, float share, float tool_total) {
+// (a double sum moves the quartiles by ~3e-6 on the shared 512x512 pair). The three quartiles
+// come from one walk: the running sum is the same for all three.
+std::array<float, 3> tool_weighted_quartiles(const std::vector<std::uint32_t>& sorted, float tool_total) {
+  const float limits[3] = {0.25f * tool_total, 0.5f * tool_total, 0.75f * tool_total};
+  std::array<float, 3> found{};  // every error is 0: the tool reports 0 too
+  int next = 0;
   float running = 0.0f;
   for (std::uint32_t key : sorted) {
     float v;
     std::memcpy(&v, &key, sizeof v);
     running += v;
-    if (running > share * tool_total) return v;
+    while (next < 3 && running > limits[next]) found[next++] = v;
+    if (next == 3) break;
   }
-  return 0.0f;  // every error is 0: the tool reports 0 too
+  return found;
 }
 
 }  // namespace
@@ -255,6 +281,8 @@ FlipResult flip(const Image& reference_srgb, const Image& test_srgb, double pixe
   FlipResult result;
   result.error_map = Image(w, h, 1);
   const long row_work = long(w) * 2 * 600;  // multiply-adds per row, both images
+  DigitCounts counts{};
+  std::mutex counts_mutex;
   detail::parallel_rows(h, row_work, [&](int y0, int y1) {
     detail::FlipBand band;
     band.reference = reference_srgb.pixels.data();
@@ -266,6 +294,12 @@ FlipResult flip(const Image& reference_srgb, const Image& test_srgb, double pixe
     band.decode_table = srgb_decode_table().data();
     band.error = result.error_map.pixels.data();
     detail::flip_band(band);
+    // The sort's counting pass, on this band's rows while they are in this core's cache.
+    DigitCounts mine{};
+    count_digits(band.error + std::size_t(y0) * w, std::size_t(y1 - y0) * w, mine);
+    const std::lock_guard lock(counts_mutex);
+    for (int digit = 0; digit < 3; ++digit)
+      for (int b = 0; b < 2048; ++b) counts[digit][b] += mine[digit][b];
   });
 
   const std::vector<float>& errors = result.error_map.pixels;
@@ -273,18 +307,18 @@ FlipResult flip(const Image& reference_srgb, const Image& test_srgb, double pixe
   // mean is the number the tool prints, not a more exact one that differs by ~1e-6.
   float tool_total = 0.0f;
   float lo = errors[0], hi = errors[0];
-  for (float e : errors) {
+  const std::vector<std::uint32_t>& sorted = sorted_keys(errors, counts, [&](float e) {
     tool_total += e;
     lo = std::min(lo, e);
     hi = std::max(hi, e);
-  }
+  });
   result.mean = tool_total / float(n);
   result.min = lo;
   result.max = hi;
-  const std::vector<std::uint32_t>& sorted = sorted_keys(errors);
-  result.first_quartile = tool_weighted_percentile(sorted, 0.25f, tool_total);
-  result.weighted_median = tool_weighted_percentile(sorted, 0.5f, tool_total);
-  result.third_quartile = tool_weighted_percentile(sorted, 0.75f, tool_total);
+  const std::array<float, 3> quartiles = tool_weighted_quartiles(sorted, tool_total);
+  result.first_quartile = quartiles[0];
+  result.weighted_median = quartiles[1];
+  result.third_quartile = quartiles[2];
   return result;
 }
 
