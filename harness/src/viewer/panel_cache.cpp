@@ -44,6 +44,17 @@ PanelCache::~PanelCache() {
 
 void PanelCache::show(ImDrawData* data, int fw, int fh, int x, int y, int w, int h) {
   if (w <= 0 || h <= 0) return;
+  if (window_samples_ < 0) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glGetIntegerv(GL_SAMPLES, &window_samples_);
+  }
+  if (window_samples_ > 0) {
+    // A multisampled window (a driver forcing MSAA) takes no blit from a plain texture: draw as is.
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fw, fh);
+    ImGui_ImplOpenGL3_RenderDrawData(data);
+    return;
+  }
   std::uint64_t hash = hash_of(data, fw, fh);
   if (!fbo_ || fw != fw_ || fh != fh_) {
     // The whole window's size: the ImGui backend sets its viewport and projection from it.

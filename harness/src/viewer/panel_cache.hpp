@@ -20,7 +20,7 @@ public:
 
 private:
   unsigned fbo_ = 0, color_ = 0;
-  int fw_ = 0, fh_ = 0;
+  int fw_ = 0, fh_ = 0, window_samples_ = -1;  // -1: not asked yet
   std::uint64_t hash_ = 0;
 };
 
