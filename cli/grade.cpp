@@ -200,7 +200,7 @@ void add_grade_verb(CLI::App& app, int& exit_code) {
                 "after the table, per lab: renders made, renders served from the caches, checks not attempted, time");
   cmd->add_option("--workers", args->workers,
                   "submission render workers: 2 renders a lab's checks ahead on a second core, 1 one after the "
-                  "other; 0 (default) = 2 when a core is idle (load average under cores - 0.5), else 1")
+                  "other; 0 (default) = 2 while the load average is under the core count, else 1")
       ->check(CLI::Range(0, 2));
   cmd->add_flag("--no-render-cache", args->no_render_cache,
                 "render every submission view again (default: reuse renders made from the same files and job)");

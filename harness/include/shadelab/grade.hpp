@@ -58,10 +58,10 @@ struct GradeOptions {
 inline constexpr std::size_t kWorkerMemoryBaseMb = 1024, kWorkerMemoryPerThreadMb = 80;
 std::size_t worker_memory_floor_mb();
 
-// The submission workers a grade with `submission_workers` = 0 (auto) uses: 2 when a core is idle
-// (the 1-minute load average under cores - 0.5), else 1: on a busy machine the second worker only
-// adds its start-up (measured: a one-exercise re-grade 1.29 s with one, 1.50 s with two at load 2.5
-// on 2 cores).
+// The submission workers a grade with `submission_workers` = 0 (auto) uses: 2 while the 1-minute
+// load average is under the core count, else 1: on a busy machine the second worker only adds its
+// start-up. Measured on 2 cores, a one-exercise re-grade, medians of 7: at load 1.6-1.9, 1.22 s
+// with one worker and 0.98 s with two; at load 2.3-2.5, 1.09-1.29 s with one and 1.40-1.50 s with two.
 int auto_submission_workers();
 
 // Runs every check of the selected labs; never throws for a student's mistake (those are

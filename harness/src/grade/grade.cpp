@@ -50,7 +50,7 @@ int auto_submission_workers() {
   double load[1] = {0.0};
   const unsigned cores = std::thread::hardware_concurrency();
   if (cores < 2 || ::getloadavg(load, 1) != 1) return 1;
-  return load[0] < double(cores) - 0.5 ? 2 : 1;
+  return load[0] < double(cores) ? 2 : 1;
 }
 
 GradeResult grade_submission(const GradeOptions& options) {
