@@ -138,9 +138,8 @@ std::vector<RenderJob> CheckRun::renders_needed() {
   // after any hang the prefetch is left out).
   if (c_.run.budget_exhausted() || !c_.run.hung.empty() || !c_.run.hung_files.empty()) return {};
   if (untouched_template()) return {};
-  nlohmann::json unused;
-  if (const std::string key = result_key(); !key.empty() && c_.submission_cache->load_failure("check-" + key, unused))
-    return {};
+  if (const std::string key = result_key(); !key.empty() && c_.submission_cache->has_failure("check-" + key))
+    return {};  // not parsed here: run() reads it (an unreadable entry only costs the prefetch)
   std::vector<RenderJob> jobs;
   for (const ViewInstance& view : views_) {
     RenderJob job = submission_job(view);

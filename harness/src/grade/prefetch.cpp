@@ -91,9 +91,10 @@ void SubmissionPrefetch::work(RenderWorker& worker, bool from_back) {
     }
     if (stopped_) break;
   }
-  if (stopped_)
+  if (stopped_) {
     for (std::size_t check : pending_) drop_rest(check, 0);
-  if (stopped_) pending_.clear();
+    pending_.clear();
+  }
   changed_.notify_all();
 }
 

@@ -4,19 +4,23 @@
 #include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#include <string_view>
+
+#include "shadelab/util.hpp"
+
 namespace shadelab::viewer {
 namespace {
 
-// FNV-1a over bytes: the draw lists are a few thousand vertices, hashed in microseconds.
+// FNV-1a (shadelab/util.hpp) over bytes: the draw lists are a few thousand vertices, hashed in
+// microseconds.
 void mix(std::uint64_t& h, const void* data, std::size_t bytes) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  h = fnv1a(std::string_view(static_cast<const char*>(data), bytes), h);
 }
 
 // Everything the ImGui backend's drawing depends on: vertices, indices, commands (clip
 // rectangle, texture, ranges) and the display's position and size.
 std::uint64_t hash_of(const ImDrawData* d, int fw, int fh) {
-  std::uint64_t h = 1469598103934665603ull;
+  std::uint64_t h = kFnv1aBasis;
   mix(h, &fw, sizeof fw), mix(h, &fh, sizeof fh);
   mix(h, &d->DisplayPos, sizeof d->DisplayPos), mix(h, &d->DisplaySize, sizeof d->DisplaySize);
   mix(h, &d->FramebufferScale, sizeof d->FramebufferScale);
