@@ -123,6 +123,7 @@ void add_bench_verb(CLI::App& app, int& exit_code) {
     wo.cache_dir = cache_dir;
     wo.display_base = fs::current_path();
     wo.backend = a->backend;
+    wo.optimise_shader_code = true;  // frames are timed: the code a real frame would run
     wo.timeout_s = 120.0;  // the reference is trusted; a slow frame on a loaded machine is no error
     wo.role = "reference";
     RenderWorker reference_worker(wo);
@@ -151,6 +152,7 @@ void add_bench_verb(CLI::App& app, int& exit_code) {
                           {"backend", gl.value("backend", a->backend)},
                           {"gl_renderer", gl.value("gl_renderer", "")},
                           {"gl_version", gl.value("gl_version", "")},
+                          {"gallivm_perf", gl.value("gallivm_perf", "")},  // empty: LLVM's passes on
                           {"date", utc_now()},
                           {"timing", "wall: glFinish-bounded per frame; gl: GL_TIME_ELAPSED queries"}};
     if (!a->json_file.empty())

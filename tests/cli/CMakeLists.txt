@@ -45,8 +45,10 @@ set(LIFECYCLE_CASES kill9_leaves_no_worker sigterm_cleans_up reference_worker_re
     report_partials_swept)
 add_cli_cases(cli.lifecycle lifecycle_cases.sh fixtures ${LIFECYCLE_CASES})
 
-# Renders that must agree: animated texture layers follow the uniform the shader reads.
-add_cli_cases(cli.render render_cases.sh project caustic_frames_follow_fps)
+# Renders that must agree: animated texture layers follow the uniform the shader reads; the
+# unoptimised JIT of the render workers draws the pixels the optimised one does.
+add_cli_cases(cli.render render_cases.sh project caustic_frames_follow_fps unoptimised_jit_same_pixels)
+set_tests_properties(cli.render.unoptimised_jit_same_pixels PROPERTIES TIMEOUT 400)  # two cold grades of three labs
 
 # `shadelab gradescope`: the autograder zip, and its run_autograder run on flat, folder, empty,
 # linked and ambiguous uploads, a failing shadelab and a time limit (always a results.json).

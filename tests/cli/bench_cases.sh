@@ -18,6 +18,8 @@ case $case in
 import csv, json, sys
 d = json.load(open(sys.argv[1]))
 assert d["schema"] == "shadelab.bench/1", d["schema"]
+# Timed frames run the code a real frame runs: LLVM's optimisation passes on (grading turns them off).
+assert d["run"]["gallivm_perf"] == "", d["run"]
 b = d["benches"][0]
 pts = b["points"]
 front = [pts[i] for i in b["pareto_front"]]

@@ -24,6 +24,36 @@ assert rmse(same) < 1e-6, f"(0.5 s, 8 fps) vs (0.25 s, 16 fps): rmse {rmse(same)
 assert rmse(other) > 1e-3, f"frame 4 vs frame 0 look alike: rmse {rmse(other)} (no caustics drawn?)"
 PY
     ;;
+  unoptimised_jit_same_pixels)
+    # Render workers compile without LLVM's optimisation passes (GALLIVM_PERF=nopt, worker.cpp):
+    # every render of the three labs' reference, and of the reference as a submission, must be
+    # bit-identical to what the optimised code renders, since the cache keys leave the flag out.
+    cp -r "$project/reference" "$work/sub"
+    for mode in nopt opt; do
+      if [ $mode = opt ]; then export GALLIVM_PERF=; else unset GALLIVM_PERF; fi  # set, even empty: respected
+      "$shadelab" grade --root "$project" --submission "$work/sub" --cache "$work/$mode" --workers 1 --quiet \
+        --json "$work/$mode.json" > "$work/log.txt" 2>&1 || { cat "$work/log.txt"; fail "grade ($mode)"; }
+    done
+    unset GALLIVM_PERF
+    python3 - "$work" <<'PY' || fail "optimised and unoptimised renders differ"
+import glob, json, os, sys
+w = sys.argv[1]
+for mode, flag in (("nopt", "nopt"), ("opt", "")):
+    rec = [json.load(open(f)) for f in glob.glob(f"{w}/{mode}/gl/*.json")]
+    assert rec and all(r.get("gallivm_perf") == flag for r in rec), (mode, rec)
+def renders(mode):
+    files = {}
+    for kind in ("renders", "submission-renders"):
+        for f in glob.glob(f"{w}/{mode}/{kind}/**/*", recursive=True):
+            if os.path.isfile(f): files[os.path.relpath(f, f"{w}/{mode}")] = open(f, "rb").read()
+    return files
+a, b = renders("nopt"), renders("opt")
+assert len(a) > 600 and a.keys() == b.keys(), (len(a), len(b), sorted(a.keys() ^ b.keys())[:5])
+differ = [k for k in a if a[k] != b[k]]
+assert not differ, f"{len(differ)} of {len(a)} renders differ, e.g. {differ[:3]}"
+print(f"{len(a)} renders bit-identical")
+PY
+    ;;
   *) fail "unknown case $case" ;;
 esac
 echo "PASS: $case"

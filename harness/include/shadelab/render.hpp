@@ -78,6 +78,10 @@ struct WorkerOptions {
   std::size_t memory_mb = 4096;
   std::string role;                   // "reference" or "submission": messages, SHADELAB_WORKER_ROLE
   std::string backend = "osmesa";     // the worker's GL platform (offscreen_backends())
+  // llvmpipe JIT-compiles every shader with LLVM; its optimisation passes cost more than they
+  // save on the grader's small renders, so workers run without them (GALLIVM_PERF=nopt, the same
+  // pixels: worker/worker.cpp says how that was measured) unless frames are timed (bench) or GALLIVM_PERF is set already.
+  bool optimise_shader_code = false;
 };
 
 // Renders in a child process that is started once and reused; a render that exceeds the time

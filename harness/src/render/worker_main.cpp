@@ -82,7 +82,9 @@ int run_render_worker(int in_fd, int out_fd, const fs::path& root, const fs::pat
   if (startup_error.empty())
     ready = "ready " + nlohmann::json({{"backend", platform->backend()},
                                        {"gl_renderer", platform->gl_renderer()},
-                                       {"gl_version", platform->gl_version()}})
+                                       {"gl_version", platform->gl_version()},
+                                       // llvmpipe's JIT flags (RenderWorker sets nopt for grading)
+                                       {"gallivm_perf", std::getenv("GALLIVM_PERF") ? std::getenv("GALLIVM_PERF") : ""}})
                            .dump();
   if (!send_message(out_fd, ready)) return 1;
   if (!renderer) return 3;

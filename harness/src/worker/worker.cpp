@@ -131,6 +131,12 @@ void RenderWorker::start() {
   for (char** e = environ; e && *e; ++e)
     if (std::strncmp(*e, "SHADELAB_WORKER_ROLE=", 21) != 0) env.push_back(*e);
   if (!options_.role.empty()) env.push_back("SHADELAB_WORKER_ROLE=" + options_.role);
+  // Without LLVM's optimisation passes llvmpipe compiles a program in about half the time and
+  // runs it slower; a grade compiles far more than it draws (128 x 128 views), so it gains: a
+  // one-exercise re-grade 0.77 -> 0.51 s (README, "Re-grading"). The passes keep IEEE results
+  // (no fast-math): all 741 renders of the three labs' reference came out bit-identical, so a
+  // cached render serves either way and the cache keys leave the flag out.
+  if (!options_.optimise_shader_code && !std::getenv("GALLIVM_PERF")) env.push_back("GALLIVM_PERF=nopt");
   std::vector<char*> envp;
   for (auto& e : env) envp.push_back(e.data());
   envp.push_back(nullptr);
