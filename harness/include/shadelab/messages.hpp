@@ -33,7 +33,7 @@ enum class Msg {
   table_check, table_status, table_points, table_message, table_score, table_bonus,
   compile_error_below, compile_error_same, compile_error_same_line,
   report_class_title, report_class_heading, report_scores, report_sort_hint, report_distribution, report_not_graded,
-  report_submission_title, report_submission_heading, report_plots, report_checks, report_showcase, report_view,
+  report_submission_title, report_submission_heading, report_submission_line, report_run_line, report_plots, report_checks, report_showcase, report_view,
   report_compare, report_submission, report_reference, report_flip_error, report_points_per_check,
   report_points_caption, report_total_distribution, report_score_per_check, report_lab, report_generated, report_not_attempted, report_compile_error,
   viewer_keys_title, viewer_key_mouse, viewer_key_time, viewer_key_time_none, viewer_key_tab, viewer_key_flip, viewer_key_screenshot, viewer_key_camera,

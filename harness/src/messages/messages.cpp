@@ -83,6 +83,8 @@ const std::vector<MessageText>& message_catalogue() {
       {Msg::report_not_graded, "report_not_graded", "not graded", "non noté"},
       {Msg::report_submission_title, "report_submission_title", "shadelab — {}", "shadelab — {}"},
       {Msg::report_submission_heading, "report_submission_heading", "shadelab report — {}", "rapport shadelab — {}"},
+      {Msg::report_submission_line, "report_submission_line", "submission {} · seed {}", "copie {} · graine {}"},
+      {Msg::report_run_line, "report_run_line", "shadelab {} · {} · {} · graded {}", "shadelab {} · {} · {} · noté le {}"},
       {Msg::report_plots, "report_plots", "Plots", "Graphiques"},
       {Msg::report_checks, "report_checks", "Checks", "Tests"},
       {Msg::report_showcase, "report_showcase", "What each technique does", "Ce que fait chaque technique"},

@@ -258,15 +258,17 @@ std::string submission_page(const SubmissionResult& submission, const Submission
   page.html = page_start(tr(lang, Msg::report_submission_title, submission.name), lang);
   page.html += "<header class=\"top\"><div class=\"inner\"><div>";
   page.html += fmt::format("<h1>{}</h1>", escape_markup(tr(lang, Msg::report_submission_heading, submission.name)));
-  page.html += fmt::format("<div class=\"sub\">submission {} · seed {}{}</div>",
-                           escape_markup(shown_path(grade.submission.empty() ? submission.name : grade.submission)),
-                           grade.seed, back_link);
+  page.html += fmt::format("<div class=\"sub\">{}{}</div>",
+                           escape_markup(tr(lang, Msg::report_submission_line,
+                                            shown_path(grade.submission.empty() ? submission.name : grade.submission),
+                                            grade.seed)),
+                           back_link);
   // How the result was made (grade JSON's `run`): a result is only comparable on the same renderer.
   const RunInfo& run = grade.run;
   if (!run.shadelab_version.empty() || !run.date.empty())
-    page.html += fmt::format("<div class=\"sub\" id=\"run\">shadelab {} · {} · {} · graded {}</div>",
-                             escape_markup(run.shadelab_version), escape_markup(run.gl_renderer),
-                             escape_markup(run.gl_version), escape_markup(run.date));
+    page.html += fmt::format("<div class=\"sub\" id=\"run\">{}</div>",
+                             escape_markup(tr(lang, Msg::report_run_line, run.shadelab_version, run.gl_renderer,
+                                              run.gl_version, run.date)));
   page.html += "<div class=\"chips\">";
   std::map<Status, int> counts;
   for (const auto& lab : grade.labs)
