@@ -7,8 +7,6 @@
 
 #include <algorithm>
 
-#include <ctime>
-
 #include "shadelab/error.hpp"
 #include "shadelab/grading_bench.hpp"
 #include "shadelab/study.hpp"
@@ -31,15 +29,6 @@ struct BenchArgs {
   double timeout_s = 10.0;
   std::string backend = "osmesa";
 };
-
-std::string utc_now() {
-  std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  ::gmtime_r(&now, &utc);
-  char date[32];
-  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return date;
-}
 
 }  // namespace
 
@@ -109,7 +98,16 @@ void add_bench_verb(CLI::App& app, int& exit_code) {
     }
     if (!a->resolutions.empty() || !a->view_counts.empty() || !a->mistakes.empty())
       throw InputError("--resolutions, --view-counts and --mistake go with --grading (bench the grading)");
-    Lab lab = load_lab(root / "labs" / a->lab);
+    StudySessionOptions so;
+    so.root = root;
+    so.cache_dir = a->cache_dir;
+    so.lab = a->lab;
+    so.backend = a->backend;
+    so.optimise_shader_code = true;  // frames are timed: the code a real frame would run
+    so.reference_timeout_s = 120.0;  // the reference is trusted; a slow frame on a loaded machine is no error
+    so.submission_timeout_s = a->timeout_s;
+    StudySession study(so);
+    const Lab& lab = study.lab;
     if (lab.benches.empty())
       throw InputError(fmt::format("lab {} declares no [[bench]]: add one (labs/SCHEMA.md, \"Bench\")", lab.name),
                        lab.toml_file);
@@ -117,44 +115,23 @@ void add_bench_verb(CLI::App& app, int& exit_code) {
     for (auto& b : lab.benches) declared.push_back(b.name);
     require_declared("--bench", "bench", a->benches, declared, lab.name, lab.toml_file);
     const fs::path submission_dir = lab_submission_dir(a->submission, a->lab);
-    fs::path cache_dir = a->cache_dir.empty() ? root / ".shadelab-cache" : fs::path(a->cache_dir);
-    WorkerOptions wo;
-    wo.root = root;
-    wo.cache_dir = cache_dir;
-    wo.display_base = fs::current_path();
-    wo.backend = a->backend;
-    wo.optimise_shader_code = true;  // frames are timed: the code a real frame would run
-    wo.timeout_s = 120.0;  // the reference is trusted; a slow frame on a loaded machine is no error
-    wo.role = "reference";
-    RenderWorker reference_worker(wo);
-    wo.timeout_s = a->timeout_s;
-    wo.role = "submission";
-    RenderWorker submission_worker(wo);
-    SharedRenderStats stats;
-    ReferenceRenders reference(lab, root / "reference" / lab.name, cache_dir, reference_worker, stats);
 
     BenchOptions options;
     if (a->warmup >= 0) options.warmup = a->warmup;
     if (a->repeats >= 0) options.repeats = a->repeats;
     if (a->size.size() == 2) options.resolution = std::array<int, 2>{a->size[0], a->size[1]};
     options.submission_dir = submission_dir;
-    options.submission_worker = submission_dir.empty() ? nullptr : &submission_worker;
+    options.submission_worker = submission_dir.empty() ? nullptr : &study.submission_worker;
     std::vector<BenchResult> results;
     for (const BenchSpec& spec : lab.benches) {
       if (!a->benches.empty() && std::find(a->benches.begin(), a->benches.end(), spec.name) == a->benches.end())
         continue;
-      results.push_back(run_bench(reference, reference_worker, spec, options, stats));
+      results.push_back(run_bench(study.reference, study.reference_worker, spec, options, study.stats));
       fmt::print("{}\n", printable(bench_table(results.back())));
       std::fflush(stdout);
     }
-    nlohmann::json gl = reference_worker.gl_info();
-    nlohmann::json run = {{"shadelab_version", SHADELAB_VERSION},
-                          {"backend", gl.value("backend", a->backend)},
-                          {"gl_renderer", gl.value("gl_renderer", "")},
-                          {"gl_version", gl.value("gl_version", "")},
-                          {"gallivm_perf", gl.value("gallivm_perf", "")},  // empty: LLVM's passes on
-                          {"date", utc_now()},
-                          {"timing", "wall: glFinish-bounded per frame; gl: GL_TIME_ELAPSED queries"}};
+    nlohmann::json run = study.reference_worker.run_record(a->backend);
+    run["timing"] = "wall: glFinish-bounded per frame; gl: GL_TIME_ELAPSED queries";
     if (!a->json_file.empty())
       write_json_atomically(a->json_file, bench_to_json(lab.name, results, run, submission_dir.string()));
     if (!a->csv_file.empty()) write_text_atomically(a->csv_file, bench_to_csv(lab.name, results));

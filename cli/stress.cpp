@@ -5,8 +5,6 @@
 
 #include <algorithm>
 
-#include <ctime>
-
 #include "shadelab/error.hpp"
 #include "shadelab/stress.hpp"
 #include "shadelab/text.hpp"
@@ -43,7 +41,14 @@ void add_stress_verb(CLI::App& app, int& exit_code) {
     std::vector<fs::path> inputs = {root / "labs", root / "reference"};
     if (!a->submission.empty()) inputs.push_back(a->submission);
     check_outputs({{"--json", a->json_file}}, inputs);
-    Lab lab = load_lab(root / "labs" / a->lab);
+    StudySessionOptions so;
+    so.root = root;
+    so.cache_dir = a->cache_dir;
+    so.lab = a->lab;
+    so.backend = a->backend;
+    so.submission_timeout_s = a->timeout_s;
+    StudySession study(so);
+    const Lab& lab = study.lab;
     if (lab.stresses.empty())
       throw InputError(fmt::format("lab {} declares no [[stress]]: add one (labs/SCHEMA.md, \"Stress\")", lab.name),
                        lab.toml_file);
@@ -51,40 +56,18 @@ void add_stress_verb(CLI::App& app, int& exit_code) {
     for (auto& s : lab.stresses) declared.push_back(s.name);
     require_declared("--stress", "stress", a->names, declared, lab.name, lab.toml_file);
     const fs::path submission_dir = lab_submission_dir(a->submission, a->lab);
-    fs::path cache_dir = a->cache_dir.empty() ? root / ".shadelab-cache" : fs::path(a->cache_dir);
-    WorkerOptions wo;
-    wo.root = root;
-    wo.cache_dir = cache_dir;
-    wo.display_base = fs::current_path();
-    wo.backend = a->backend;
-    wo.timeout_s = 60.0;
-    wo.role = "reference";
-    RenderWorker reference_worker(wo);
-    wo.timeout_s = a->timeout_s;
-    wo.role = "submission";
-    RenderWorker submission_worker(wo);
-    SharedRenderStats stats;
-    ReferenceRenders reference(lab, root / "reference" / lab.name, cache_dir, reference_worker, stats);
+    RenderWorker* submission_worker = submission_dir.empty() ? nullptr : &study.submission_worker;
     std::vector<StressResult> results;
     for (const StressSpec& s : lab.stresses) {
       if (!a->names.empty() && std::find(a->names.begin(), a->names.end(), s.name) == a->names.end()) continue;
-      results.push_back(run_stress(reference, s, submission_dir, submission_dir.empty() ? nullptr : &submission_worker));
+      results.push_back(run_stress(study.reference, s, submission_dir, submission_worker));
       fmt::print("{}\n", printable(stress_table(results.back())));
       std::fflush(stdout);
     }
     if (!a->json_file.empty()) {
-      std::time_t now = std::time(nullptr);
-      std::tm utc{};
-      ::gmtime_r(&now, &utc);
-      char date[32];
-      std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
-      nlohmann::json gl = submission_dir.empty() ? reference_worker.gl_info() : submission_worker.gl_info();
-      nlohmann::json run = {{"shadelab_version", SHADELAB_VERSION},
-                          {"backend", gl.value("backend", a->backend)},
-                            {"gl_renderer", gl.value("gl_renderer", "")},
-                            {"gl_version", gl.value("gl_version", "")},
-                            {"date", date}};
-      write_json_atomically(a->json_file, stress_to_json(lab.name, results, run, submission_dir.string()));
+      RenderWorker& worker = submission_worker ? *submission_worker : study.reference_worker;
+      write_json_atomically(a->json_file,
+                            stress_to_json(lab.name, results, worker.run_record(a->backend), submission_dir.string()));
     }
     exit_code = 0;
   });

@@ -108,6 +108,9 @@ public:
   // so a grade whose renders are all cached starts none. A driver upgraded since the last start is
   // seen at the next grade that renders anything.
   nlohmann::json gl_info_for_keys();
+  // What a study's JSON says it ran on: {shadelab_version, backend, gl_renderer, gl_version,
+  // gallivm_perf (empty: LLVM's passes on), date}; `backend` when no worker could start.
+  nlohmann::json run_record(const std::string& backend);
 
 private:
   void start();

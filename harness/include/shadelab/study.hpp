@@ -76,6 +76,24 @@ private:
   SharedRenderStats& stats_;
 };
 
+// What a study verb (bench, stress) runs on: one lab, the reference's worker (trusted: a long
+// time limit) and a submission's (the given limit), and the reference's cached renders. Neither
+// worker starts before its first render. Members in construction order.
+struct StudySessionOptions {
+  std::filesystem::path root, cache_dir;  // cache_dir empty: root/.shadelab-cache
+  std::string lab, backend = "osmesa";
+  double reference_timeout_s = 60.0, submission_timeout_s = 10.0;
+  bool optimise_shader_code = false;  // WorkerOptions::optimise_shader_code, both workers
+};
+struct StudySession {
+  explicit StudySession(const StudySessionOptions& options);
+  const std::filesystem::path root, cache_dir;
+  const Lab lab;
+  RenderWorker reference_worker, submission_worker;
+  SharedRenderStats stats;
+  ReferenceRenders reference;
+};
+
 // One showcase: each step rendered at the showcase's view; with `image_dir`, each step's sRGB
 // image is written to <lab>/showcase/<name>_<i>.png under it.
 ShowcaseResult run_showcase(ReferenceRenders& reference, const ShowcaseSpec& showcase,

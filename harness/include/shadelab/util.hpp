@@ -39,4 +39,7 @@ std::string file_slug(std::string_view text);
 // lower-cased, anything else '-' ("Zoe" and "zoe", "x y" and "x-y" share one).
 std::string collision_key(std::string_view text);
 
+// The time now as ISO 8601 UTC ("2026-12-25T12:30:00Z"): every JSON run record's "date".
+std::string utc_now();
+
 }  // namespace shadelab

@@ -146,11 +146,7 @@ GradeResult grade_submission(const GradeOptions& options) {
   result.seed = options.seed;
   auto t0 = Clock::now();
   run.start = t0;
-  std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  ::gmtime_r(&now, &utc);
-  char date[32];
-  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  const std::string date = utc_now();
   RunInfo& info = result.run;
   for (std::size_t i = 0; i < labs_to_grade.size(); ++i) {
     if (!lab_selected[i]) continue;

@@ -281,27 +281,17 @@ GradingBenchResult run_grading_bench(const GradingBenchOptions& o) {
     out.settings.push_back(std::move(r));
   }
 
-  std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  ::gmtime_r(&now, &utc);
-  char date[32];
-  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  nlohmann::json gl = submission_worker.gl_info();
   double load[3] = {0, 0, 0};
   if (::getloadavg(load, 3) < 1) load[0] = -1;
-  out.run = {{"shadelab_version", SHADELAB_VERSION},
-             {"backend", gl.value("backend", o.backend)},
-             {"gl_renderer", gl.value("gl_renderer", "")},
-             {"gl_version", gl.value("gl_version", "")},
-             {"date", date},
-             {"cores", int(::sysconf(_SC_NPROCESSORS_ONLN))},
+  out.run = submission_worker.run_record(o.backend);
+  out.run.update({{"cores", int(::sysconf(_SC_NPROCESSORS_ONLN))},
              {"load_average_1min_start", load_start[0]},
              {"load_average_1min", load[0]},
              {"repeats", o.repeats},
              {"seed", o.seed},
              {"wall_s", ms_since(t_run) / 1000.0},
              {"reference_worker_starts", reference_worker.starts()},
-             {"submission_worker_starts", submission_worker.starts()}};
+             {"submission_worker_starts", submission_worker.starts()}});
   return out;
 }
 

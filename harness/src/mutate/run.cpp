@@ -19,6 +19,7 @@
 #include "shadelab/lab.hpp"
 #include "shadelab/lifecycle.hpp"
 #include "shadelab/mutate.hpp"
+#include "shadelab/util.hpp"
 #include "shadelab/render.hpp"
 #include "shadelab/study.hpp"
 #include "shadelab/text.hpp"
@@ -121,15 +122,6 @@ struct Counts {
             {"mutants", killed + survived + equivalent + stillborn}};
   }
 };
-
-std::string utc_now() {
-  std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  ::gmtime_r(&now, &utc);
-  char date[32];
-  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return date;
-}
 
 // What grading one mutant needs: the lab's grading context but for the run of the moment.
 struct MutantGrader {
@@ -293,7 +285,14 @@ nlohmann::json mutate_lab(const MutationRunOptions& o) {
     jexercises.push_back(exercise_json(w, counts, std::move(jmutants), killed_by, identical_on));
   }
 
-  nlohmann::json gl = submission_worker.gl_info();
+  nlohmann::json run = submission_worker.run_record(WorkerOptions{}.backend);
+  run.update({{"seed", o.seed},
+              {"max_mutants", o.max_mutants},
+              {"timeout_s", o.render_timeout_s},
+              {"wall_s", std::chrono::duration<double>(Clock::now() - t0).count()},
+              {"reference_worker_starts", reference_worker.starts()},
+              {"submission_worker_starts", submission_worker.starts()},
+              {"crash_retries", grader.crash_retries}});
   return {{"schema", kMutateSchema},
           {"lab", lab.name},
           {"title", lab.title},
@@ -301,17 +300,7 @@ nlohmann::json mutate_lab(const MutationRunOptions& o) {
           {"counts", lab_counts.json()},
           {"generated", generated_total},
           {"exercises", jexercises},
-          {"run", {{"shadelab_version", SHADELAB_VERSION},
-                   {"gl_renderer", gl.value("gl_renderer", "")},
-                   {"gl_version", gl.value("gl_version", "")},
-                   {"date", utc_now()},
-                   {"seed", o.seed},
-                   {"max_mutants", o.max_mutants},
-                   {"timeout_s", o.render_timeout_s},
-                   {"wall_s", std::chrono::duration<double>(Clock::now() - t0).count()},
-                   {"reference_worker_starts", reference_worker.starts()},
-                   {"submission_worker_starts", submission_worker.starts()},
-                   {"crash_retries", grader.crash_retries}}}};
+          {"run", run}};
 }
 
 }  // namespace shadelab

@@ -125,3 +125,29 @@ RenderResult ReferenceRenders::render_or_throw(const RenderJob& job, const std::
 }
 
 }  // namespace shadelab
+
+namespace shadelab {
+namespace {
+WorkerOptions study_worker_options(const StudySessionOptions& o, const std::filesystem::path& cache_dir,
+                                   const char* role, double timeout_s) {
+  WorkerOptions wo;
+  wo.root = o.root;
+  wo.cache_dir = cache_dir;
+  wo.display_base = std::filesystem::current_path();
+  wo.backend = o.backend;
+  wo.optimise_shader_code = o.optimise_shader_code;
+  wo.timeout_s = timeout_s;
+  wo.role = role;
+  return wo;
+}
+}  // namespace
+
+StudySession::StudySession(const StudySessionOptions& o)
+    : root(o.root),
+      cache_dir(o.cache_dir.empty() ? o.root / ".shadelab-cache" : o.cache_dir),
+      lab(load_lab(o.root / "labs" / o.lab)),
+      reference_worker(study_worker_options(o, cache_dir, "reference", o.reference_timeout_s)),
+      submission_worker(study_worker_options(o, cache_dir, "submission", o.submission_timeout_s)),
+      reference(lab, o.root / "reference" / lab.name, cache_dir, reference_worker, stats) {}
+
+}  // namespace shadelab

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <cctype>
+#include <ctime>
 #include <fstream>
 
 #include "shadelab/error.hpp"
@@ -55,6 +56,15 @@ std::string collision_key(std::string_view text) {
   for (char c : text)
     k += std::isalnum(static_cast<unsigned char>(c)) ? char(std::tolower(static_cast<unsigned char>(c))) : '-';
   return k;
+}
+
+std::string utc_now() {
+  std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  ::gmtime_r(&now, &utc);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return date;
 }
 
 }  // namespace shadelab

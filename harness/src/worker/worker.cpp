@@ -227,6 +227,13 @@ nlohmann::json RenderWorker::gl_info_for_keys() {
   return gl_info();
 }
 
+nlohmann::json RenderWorker::run_record(const std::string& backend) {
+  nlohmann::json gl = gl_info();
+  return {{"shadelab_version", SHADELAB_VERSION},       {"backend", gl.value("backend", backend)},
+          {"gl_renderer", gl.value("gl_renderer", "")}, {"gl_version", gl.value("gl_version", "")},
+          {"gallivm_perf", gl.value("gallivm_perf", "")}, {"date", utc_now()}};
+}
+
 nlohmann::json RenderWorker::gl_info() {
   std::lock_guard lock(mutex_);
   if (!gl_info_.empty()) return gl_info_;  // the same for every start of this binary
