@@ -4,7 +4,9 @@
   reference    the reference scores max_score on every check, gets no diagnosis, and every uniform
                an exercise's program reads is varied by a check of that exercise (blind spots)
   template     the templates run, lose points on EVERY check, fail every fixed view, and get no wrong diagnosis
-  equivalents  every rewrite in tests/equivalents/<lab>/ keeps full points and gets no diagnosis
+  equivalents  every rewrite in tests/equivalents/<lab>/ keeps full points and gets no diagnosis;
+               per check, the rewrite closest to the threshold and the share of the allowance it
+               uses are printed (tests/lab/allowance.py)
   cover        the fewest mistakes that list every check: each check (whole programs too) loses points
   mistakes[:EXERCISE]  every [[mistakes]] entry (of EXERCISE) loses points on each check it lists
                (default: every check of its exercise), every failing check names it ("looks like")
@@ -17,6 +19,7 @@ usage: check_lab.py SHADELAB REPO_ROOT LAB WORKDIR MODE
 """
 import json, shutil, subprocess, sys, tomllib
 from pathlib import Path
+from allowance import allowance_used
 
 shadelab, root, lab, work, what = sys.argv[1], Path(sys.argv[2]), sys.argv[3], Path(sys.argv[4]), sys.argv[5]
 work.mkdir(parents=True, exist_ok=True)
@@ -182,6 +185,17 @@ elif what == "equivalents":
                 failures.append(f"equivalent {edir.name} must keep full points on {c['name']}: {c['message']}")
             if c.get("diagnosis"):
                 failures.append(f"equivalent {edir.name} {c['name']} must get no diagnosis")
+    # Per check, the correct writing that lands closest to the threshold: what the thresholds are
+    # proven against (labs/<lab>/README.md, "Thresholds, justified per check").
+    print("-- closest to the threshold, per check (share of the pass allowance used; 100% = on it)")
+    for name, rows in summary_out.get("equivalents", {}).items():
+        used = {n: allowance_used(checks_spec[name], r["worst"]) for n, r in rows.items()}
+        used = {n: u for n, u in used.items() if u is not None}
+        if not used:
+            continue
+        closest = max(used, key=used.get)
+        w = ", ".join(f"{k} {v:.4g}" for k, v in rows[closest]["worst"].items())
+        print(f"   {name}: {closest} uses {used[closest]:.1%} ({w}; require {checks_spec[name]['require']})")
 
 else:
     if what == "cover":
