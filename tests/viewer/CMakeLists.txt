@@ -9,4 +9,13 @@ if(TARGET shadelab_viewer)
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(viewer.${case} PROPERTIES LABELS viewer TIMEOUT 300 SKIP_RETURN_CODE 77)
   endforeach()
+  # The panel cache against ImGui drawing straight into the window (same Xvfb set-up).
+  add_executable(test_panel_cache test_panel_cache.cpp)
+  target_include_directories(test_panel_cache PRIVATE ${PROJECT_SOURCE_DIR}/harness/src)
+  target_link_libraries(test_panel_cache PRIVATE shadelab_viewer PkgConfig::EPOXY PkgConfig::GLFW PkgConfig::IMGUI)
+  add_test(NAME viewer.panel_cache
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_cases.sh $<TARGET_FILE:test_panel_cache> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/work/panel_cache panel_cache
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(viewer.panel_cache PROPERTIES LABELS viewer TIMEOUT 120 SKIP_RETURN_CODE 77)
 endif()

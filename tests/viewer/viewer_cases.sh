@@ -134,6 +134,11 @@ SCRIPT
       similar "$work/after.png" "$work/before.png"
     fi
     ;;
+  panel_cache)
+    # SHADELAB is tests/viewer/test_panel_cache here: it prints a line per assertion.
+    "$shadelab" >"$work/out.txt" 2>&1 || fail "the panel cache: $(cat "$work/out.txt")"
+    cat "$work/out.txt"
+    ;;
   bad_config)
     # A misspelt uniform in [viewer] is an error at its line, before any window opens.
     mkdir -p "$work/root" && cp -r "$root/labs" "$root/reference" "$root/student" "$work/root/"

@@ -57,6 +57,7 @@ void PanelCache::show(ImDrawData* data, int fw, int fh, int x, int y, int w, int
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fw, fh);
     ImGui_ImplOpenGL3_RenderDrawData(data);
+    ++draws_;
     return;
   }
   std::uint64_t hash = hash_of(data, fw, fh);
@@ -79,6 +80,7 @@ void PanelCache::show(ImDrawData* data, int fw, int fh, int x, int y, int w, int
     glClearColor(0.12f, 0.12f, 0.13f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(data);
+    ++draws_;
     hash_ = hash;
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);

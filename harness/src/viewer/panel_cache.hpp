@@ -17,11 +17,15 @@ public:
   // Puts the panel's rectangle (x, y from the bottom left, w, h framebuffer pixels) of `data`
   // in the window (framebuffer fw x fh): drawn into the cache first if it differs from the last.
   void show(ImDrawData* data, int fw, int fh, int x, int y, int w, int h);
+  // How many times the panel was drawn by ImGui (into the cache, or straight into a multisampled
+  // window): what tests/viewer/test_panel_cache.cpp counts.
+  int draws() const { return draws_; }
 
 private:
   unsigned fbo_ = 0, color_ = 0;
   int fw_ = 0, fh_ = 0, window_samples_ = -1;  // -1: not asked yet
   std::uint64_t hash_ = 0;
+  int draws_ = 0;
 };
 
 }  // namespace shadelab::viewer
