@@ -366,7 +366,7 @@ def test_real(args):
         assert_lean(html, page)
         if os.sep + "submissions" + os.sep in page:
             run_line = re.search(r'<div class="sub" id="run">([^<]*)</div>', html)
-            expect(run_line is not None and re.search(r"(graded|noté le) 20", run_line.group(1)) and " · ? · " not in run_line.group(1),
+            expect(run_line is not None and re.search(r"(graded|noté le) 20\d\d-\d\d-\d\d \d\d:\d\d UTC", run_line.group(1)) and " · ? · " not in run_line.group(1),
                    f"{page}: no run metadata (shadelab version, GL renderer and version, date)")
         dom = dump_dom(page)
         decoded, total = decoded_counts(dom)

@@ -265,10 +265,13 @@ std::string submission_page(const SubmissionResult& submission, const Submission
                            back_link);
   // How the result was made (grade JSON's `run`): a result is only comparable on the same renderer.
   const RunInfo& run = grade.run;
+  // The grade's ISO date ("2026-12-25T12:59:10Z") as a reader writes it: "2026-12-25 12:59 UTC".
+  std::string date = run.date;
+  if (date.size() == 20 && date[10] == 'T' && date.back() == 'Z') date = date.substr(0, 10) + " " + date.substr(11, 5) + " UTC";
   if (!run.shadelab_version.empty() || !run.date.empty())
     page.html += fmt::format("<div class=\"sub\" id=\"run\">{}</div>",
                              escape_markup(tr(lang, Msg::report_run_line, run.shadelab_version, run.gl_renderer,
-                                              run.gl_version, run.date)));
+                                              run.gl_version, date)));
   page.html += "<div class=\"chips\">";
   std::map<Status, int> counts;
   for (const auto& lab : grade.labs)
