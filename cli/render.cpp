@@ -6,6 +6,7 @@
 #include "shadelab/error.hpp"
 #include "shadelab/image.hpp"
 #include "shadelab/text.hpp"
+#include "shadelab/util.hpp"
 #include "shadelab/views.hpp"
 #include "options.hpp"
 #include "verbs.hpp"
@@ -104,7 +105,7 @@ void add_render_verb(CLI::App& app, int& exit_code) {
                                     a->reference ? "" : a->exercise, a->variants, res);
     WorkerOptions wo;
     wo.root = root;
-    wo.cache_dir = a->cache_dir.empty() ? root / ".shadelab-cache" : fs::path(a->cache_dir);
+    wo.cache_dir = cache_folder(root, a->cache_dir);
     wo.display_base = fs::current_path();
     wo.timeout_s = a->timeout_s;
     wo.backend = a->backend;

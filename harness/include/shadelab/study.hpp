@@ -87,7 +87,7 @@ struct StudySessionOptions {
 };
 struct StudySession {
   explicit StudySession(const StudySessionOptions& options);
-  const std::filesystem::path root, cache_dir;
+  const std::filesystem::path cache_dir;
   const Lab lab;
   RenderWorker reference_worker, submission_worker;
   SharedRenderStats stats;

@@ -39,6 +39,9 @@ std::string file_slug(std::string_view text);
 // lower-cased, anything else '-' ("Zoe" and "zoe", "x y" and "x-y" share one).
 std::string collision_key(std::string_view text);
 
+// The cache folder of a run: `chosen` (--cache), or ROOT/.shadelab-cache when none was given.
+std::filesystem::path cache_folder(const std::filesystem::path& root, const std::filesystem::path& chosen);
+
 // The time now as ISO 8601 UTC ("2026-12-25T12:30:00Z"): every JSON run record's "date".
 std::string utc_now();
 

@@ -10,7 +10,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <ctime>
 #include <fstream>
 #include <thread>
 
@@ -121,7 +120,7 @@ GradeResult grade_submission(const GradeOptions& options) {
   }
   if (run.total == 0)
     throw InputError("--check and --exercise together select no check (each matches some, but never the same one)");
-  fs::path cache_dir = options.cache_dir.empty() ? root / ".shadelab-cache" : options.cache_dir;
+  fs::path cache_dir = cache_folder(root, options.cache_dir);
   WorkerOptions wo;
   wo.root = root;
   wo.cache_dir = cache_dir;

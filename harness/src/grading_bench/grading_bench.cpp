@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
-#include <ctime>
 #include <fstream>
 #include <sstream>
 
@@ -22,6 +21,7 @@
 #include "shadelab/lifecycle.hpp"
 #include "shadelab/render.hpp"
 #include "shadelab/text.hpp"
+#include "shadelab/util.hpp"
 
 namespace shadelab {
 namespace fs = std::filesystem;
@@ -175,7 +175,7 @@ GradingBenchResult run_grading_bench(const GradingBenchOptions& o) {
     }
   const std::vector<GradingSetting> settings = grading_settings(lab, o);
 
-  const fs::path cache_dir = o.cache_dir.empty() ? root / ".shadelab-cache" : o.cache_dir;
+  const fs::path cache_dir = cache_folder(root, o.cache_dir);
   WorkFolder folder(cache_dir, reference_dir, lab.name);
   const fs::path submission_root = folder.path, submission_dir = folder.path / lab.name;
 
@@ -285,13 +285,13 @@ GradingBenchResult run_grading_bench(const GradingBenchOptions& o) {
   if (::getloadavg(load, 3) < 1) load[0] = -1;
   out.run = submission_worker.run_record(o.backend);
   out.run.update({{"cores", int(::sysconf(_SC_NPROCESSORS_ONLN))},
-             {"load_average_1min_start", load_start[0]},
-             {"load_average_1min", load[0]},
-             {"repeats", o.repeats},
-             {"seed", o.seed},
-             {"wall_s", ms_since(t_run) / 1000.0},
-             {"reference_worker_starts", reference_worker.starts()},
-             {"submission_worker_starts", submission_worker.starts()}});
+                  {"load_average_1min_start", load_start[0]},
+                  {"load_average_1min", load[0]},
+                  {"repeats", o.repeats},
+                  {"seed", o.seed},
+                  {"wall_s", ms_since(t_run) / 1000.0},
+                  {"reference_worker_starts", reference_worker.starts()},
+                  {"submission_worker_starts", submission_worker.starts()}});
   return out;
 }
 

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -19,10 +18,10 @@
 #include "shadelab/lab.hpp"
 #include "shadelab/lifecycle.hpp"
 #include "shadelab/mutate.hpp"
-#include "shadelab/util.hpp"
 #include "shadelab/render.hpp"
 #include "shadelab/study.hpp"
 #include "shadelab/text.hpp"
+#include "shadelab/util.hpp"
 #include "shadelab/views.hpp"
 
 namespace shadelab {
@@ -219,7 +218,7 @@ nlohmann::json mutate_lab(const MutationRunOptions& o) {
   std::size_t total = 0;
   for (const Work& w : work) total += w.mutants.size();
 
-  const fs::path cache_dir = o.cache_dir.empty() ? in.root / ".shadelab-cache" : o.cache_dir;
+  const fs::path cache_dir = cache_folder(in.root, o.cache_dir);
   WorkFolder folder(cache_dir);
   const fs::path submission_root = folder.path / "submission";
   const fs::path submission_dir = submission_root / lab.name;

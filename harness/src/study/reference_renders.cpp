@@ -1,4 +1,5 @@
-// Reference renders behind the disk cache, and the render counters the grade reports.
+// Reference renders behind the disk cache, the render counters the grade reports, and the
+// StudySession the study verbs run on.
 #include <fmt/format.h>
 
 #include <chrono>
@@ -6,6 +7,7 @@
 #include "shadelab/assets.hpp"
 #include "shadelab/error.hpp"
 #include "shadelab/study.hpp"
+#include "shadelab/util.hpp"
 #include "study/render_cache.hpp"
 
 namespace shadelab {
@@ -124,9 +126,6 @@ RenderResult ReferenceRenders::render_or_throw(const RenderJob& job, const std::
   return r;
 }
 
-}  // namespace shadelab
-
-namespace shadelab {
 namespace {
 WorkerOptions study_worker_options(const StudySessionOptions& o, const std::filesystem::path& cache_dir,
                                    const char* role, double timeout_s) {
@@ -143,8 +142,7 @@ WorkerOptions study_worker_options(const StudySessionOptions& o, const std::file
 }  // namespace
 
 StudySession::StudySession(const StudySessionOptions& o)
-    : root(o.root),
-      cache_dir(o.cache_dir.empty() ? o.root / ".shadelab-cache" : o.cache_dir),
+    : cache_dir(cache_folder(o.root, o.cache_dir)),
       lab(load_lab(o.root / "labs" / o.lab)),
       reference_worker(study_worker_options(o, cache_dir, "reference", o.reference_timeout_s)),
       submission_worker(study_worker_options(o, cache_dir, "submission", o.submission_timeout_s)),

@@ -58,6 +58,10 @@ std::string collision_key(std::string_view text) {
   return k;
 }
 
+fs::path cache_folder(const fs::path& root, const fs::path& chosen) {
+  return chosen.empty() ? root / ".shadelab-cache" : chosen;
+}
+
 std::string utc_now() {
   std::time_t now = std::time(nullptr);
   std::tm utc{};

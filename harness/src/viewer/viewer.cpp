@@ -24,6 +24,7 @@
 #include "shadelab/metrics.hpp"
 #include "shadelab/renderer.hpp"
 #include "shadelab/text.hpp"
+#include "shadelab/util.hpp"
 #include "shadelab/viewer.hpp"
 #include "viewer/config.hpp"
 #include "viewer/display.hpp"
@@ -65,7 +66,7 @@ Viewer::Viewer(const ViewerOptions& o) : o_(o) {
     throw InputError("no such submission folder (pass --submission DIR holding one folder per lab, or --reference)",
                      submission_dir_);
   if (!o.script.empty()) script_ = load_script(o.script);
-  cache_dir_ = o.cache_dir.empty() ? root_ / ".shadelab-cache" : o.cache_dir;
+  cache_dir_ = cache_folder(root_, o.cache_dir);
   last_good_dir_ = cache_dir_ / "viewer" / fmt::format("last_good.{}", ::getpid()) / o.lab;
   refresh_sources();
   const auto [w, h] = state_->config().size;

@@ -133,7 +133,7 @@ void RenderWorker::start() {
   if (!options_.role.empty()) env.push_back("SHADELAB_WORKER_ROLE=" + options_.role);
   // Without LLVM's optimisation passes llvmpipe compiles a program in about half the time and
   // runs it slower; a grade compiles far more than it draws (128 x 128 views), so it gains: a
-  // one-exercise re-grade 0.77 -> 0.51 s (README, "Re-grading"). The passes keep IEEE results
+  // one-exercise re-grade 0.716 -> 0.561 s, medians of 7 alternating runs (README). The passes keep IEEE results
   // (no fast-math): all 741 renders of the three labs' reference came out bit-identical, so a
   // cached render serves either way and the cache keys leave the flag out.
   if (!options_.optimise_shader_code && !std::getenv("GALLIVM_PERF")) env.push_back("GALLIVM_PERF=nopt");
