@@ -101,6 +101,21 @@ const std::vector<MessageText>& message_catalogue() {
       {Msg::report_generated, "report_generated", "shadelab report · generated {}", "rapport shadelab · généré le {}"},
       {Msg::report_not_attempted, "report_not_attempted", "not attempted", "non tenté"},
       {Msg::report_compile_error, "report_compile_error", "compile error", "erreur de compilation"},
+      // The report's plot axes and series (its VTK plots are in the report's language too).
+      {Msg::plot_axis_check, "plot_axis_check", "check", "test"},
+      {Msg::plot_axis_points, "plot_axis_points", "points", "points"},
+      {Msg::plot_series_earned, "plot_series_earned", "earned", "obtenus"},
+      {Msg::plot_axis_score_share, "plot_axis_score_share", "score (% of max)", "note (% du maximum)"},
+      {Msg::plot_axis_submissions, "plot_axis_submissions", "submissions", "copies"},
+      {Msg::plot_axis_share_of_submissions, "plot_axis_share_of_submissions", "% of submissions / of points",
+       "% des copies / des points"},
+      {Msg::plot_series_mean_points, "plot_series_mean_points", "mean points (%)", "points moyens (%)"},
+      {Msg::plot_series_passed, "plot_series_passed", "passed (%)", "réussis (%)"},
+      // A sweep's default axis labels (lab.toml's y_label, when given, is used as written).
+      {Msg::sweep_axis_view_angle, "sweep_axis_view_angle", "view angle from the normal (degrees)",
+       "angle de vue depuis la normale (degrés)"},
+      {Msg::sweep_metric_against, "sweep_metric_against", "{} against {}", "{} par rapport à {}"},
+      {Msg::sweep_ground_truth, "sweep_ground_truth", "the ground truth", "la vérité terrain"},
       // The viewer's window and terminal (shadelab view).
       {Msg::viewer_keys_title, "viewer_keys_title", "shadelab view {}: keys", "shadelab view {} : touches"},
       {Msg::viewer_key_mouse, "viewer_key_mouse", "drag: orbit, wheel: zoom", "glisser : orbite, molette : zoom"},

@@ -3,6 +3,7 @@
 
 #include "shadelab/error.hpp"
 #include "shadelab/image.hpp"
+#include "shadelab/messages.hpp"
 #include "shadelab/metric_registry.hpp"
 #include "shadelab/study.hpp"
 #include "shadelab/util.hpp"
@@ -68,10 +69,10 @@ SweepResult run_sweep(ReferenceRenders& reference, const SweepSpec& s) {
   SweepResult out;
   out.name = s.name;
   out.title = s.title;
-  out.x_label = s.axis == "polar_deg" ? "view angle from the normal (degrees)" : s.axis;
-  out.y_label = !s.y_label.empty()
-                    ? s.y_label
-                    : s.metric + " against " + (s.truth.label.empty() ? "the ground truth" : s.truth.label);
+  out.x_label = s.axis == "polar_deg" ? tr(lab.lang, Msg::sweep_axis_view_angle) : s.axis;
+  out.y_label = !s.y_label.empty() ? s.y_label
+                                   : tr(lab.lang, Msg::sweep_metric_against, s.metric,
+                                        s.truth.label.empty() ? tr(lab.lang, Msg::sweep_ground_truth) : s.truth.label);
   for (std::size_t k = 0; k < s.series.size(); ++k) out.series.push_back({s.series[k].label, s.values, ys[k]});
   return out;
 }

@@ -81,11 +81,16 @@ std::vector<PlotRef> plan_class_plots(const std::vector<SubmissionResult>& submi
   json totals = json::array();
   for (const auto& s : submissions)
     totals.push_back(100.0 * share(s.grade.score, s.grade.max_score));
-  json total_spec = {{"title", tr(lang, Msg::report_total_distribution)}, {"x_label", "score (% of max)"},
-                     {"y_label", "submissions"},           {"kind", "histogram"},
-                     {"bins", 10},                          {"log_y", false},
-                     {"width", 540},                        {"height", 340},
-                     {"series", json::array({{{"name", "submissions"}, {"y", totals}}})}};
+  const std::string submissions_text = tr(lang, Msg::plot_axis_submissions);
+  json total_spec = {{"title", tr(lang, Msg::report_total_distribution)},
+                     {"x_label", tr(lang, Msg::plot_axis_score_share)},
+                     {"y_label", submissions_text},
+                     {"kind", "histogram"},
+                     {"bins", 10},
+                     {"log_y", false},
+                     {"width", 540},
+                     {"height", 340},
+                     {"series", json::array({{{"name", submissions_text}, {"y", totals}}})}};
   json x = json::array(), labels = json::array(), mean_share = json::array(), passed_share = json::array();
   for (std::size_t c = 0; c < columns.size(); ++c) {
     double sum = 0;
@@ -102,10 +107,12 @@ std::vector<PlotRef> plan_class_plots(const std::vector<SubmissionResult>& submi
     passed_share.push_back(graded ? 100.0 * passed / graded : 0.0);
   }
   json per_check_spec = {
-      {"title", tr(lang, Msg::report_score_per_check)}, {"x_label", "check"}, {"y_label", "% of submissions / of points"},
+      {"title", tr(lang, Msg::report_score_per_check)},
+      {"x_label", tr(lang, Msg::plot_axis_check)},
+      {"y_label", tr(lang, Msg::plot_axis_share_of_submissions)},
       {"kind", "bar"}, {"log_y", false}, {"width", 900}, {"height", 380}, {"x_tick_labels", labels},
-      {"series", json::array({{{"name", "mean points (%)"}, {"x", x}, {"y", mean_share}},
-                              {{"name", "passed (%)"}, {"x", x}, {"y", passed_share}}})}};
+      {"series", json::array({{{"name", tr(lang, Msg::plot_series_mean_points)}, {"x", x}, {"y", mean_share}},
+                              {{"name", tr(lang, Msg::plot_series_passed)}, {"x", x}, {"y", passed_share}}})}};
   return {{plots.add(total_spec), tr(lang, Msg::report_total_distribution)},
           {plots.add(per_check_spec), tr(lang, Msg::report_score_per_check)}};
 }

@@ -189,14 +189,14 @@ json points_spec(const LabResult& lab, Lang lang) {
     labels.push_back(check.name);
   }
   return {{"title", tr(lang, Msg::report_points_per_check, lab.title.empty() ? lab.lab : lab.title)},
-          {"x_label", "check"},
-          {"y_label", "points"},
+          {"x_label", tr(lang, Msg::plot_axis_check)},
+          {"y_label", tr(lang, Msg::plot_axis_points)},
           {"kind", "bar"},
           {"log_y", false},
           {"width", 540},
           {"height", 340},
           {"x_tick_labels", labels},
-          {"series", json::array({{{"name", "earned"}, {"x", x}, {"y", earned}},
+          {"series", json::array({{{"name", tr(lang, Msg::plot_series_earned)}, {"x", x}, {"y", earned}},
                                   {{"name", "max"}, {"x", x}, {"y", max_points}}})}};
 }
 
